@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.22)
+project(conbe VERSION 0.1.0 LANGUAGES CXX)
+
+# conbe: a behavioral-emotional control system for social robots (Conbe-I), as DDS components.
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+find_package(fastcdr REQUIRED)
+find_package(fastrtps REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio highgui)
+find_package(Eigen3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(GTest REQUIRED)
+find_package(Threads REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_program(FASTDDSGEN fastddsgen REQUIRED)
+
+include(cmake/conbe.cmake)
+
+# Warnings apply to our code only (third-party headers are SYSTEM includes).
+add_compile_options(-Wall -Wextra -Werror)
+
+enable_testing()
+
+add_subdirectory(idl)
+add_subdirectory(components/runtime)
+
+# Every other component (and hw_dynamixel, bringup, tests) is one folder with its own CMakeLists.txt.
+file(GLOB conbe_component_dirs LIST_DIRECTORIES true ${CMAKE_SOURCE_DIR}/components/*)
+list(SORT conbe_component_dirs)
+foreach(dir ${conbe_component_dirs})
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt AND NOT dir MATCHES "/runtime$")
+    add_subdirectory(${dir})
+  endif()
+endforeach()
+foreach(dir hw_dynamixel bringup tests)
+  if(EXISTS ${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

@@ -1,0 +1,17 @@
+# Helpers shared by every folder of the project.
+include(GoogleTest)
+
+# conbe_add_gtest(NAME SOURCES... LIBS...): a GoogleTest executable whose tests ctest lists one by one.
+# Tests that launch processes find the executables in build/bin through CONBE_BIN_DIR.
+function(conbe_add_gtest name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  target_compile_definitions(${name} PRIVATE
+    CONBE_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
+    CONBE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    CONBE_BUILD_DIR="${CMAKE_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST
+    PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT 300)
+endfunction()

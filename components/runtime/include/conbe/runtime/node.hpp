@@ -1,0 +1,155 @@
+#pragma once
+// The component runtime: everything a component needs to be a process on the DDS graph.
+//
+//   int main(int argc, char** argv) {
+//     conbe::rt::Parameters params;
+//     params.number("omega_n", 2.0, 0.01, 100.0, "rad/s", "natural frequency of (4-19)");
+//     return conbe::rt::run_component("motivation", params, argc, argv, [](conbe::rt::Node& node) {
+//       auto pub = node.publisher<conbe_msgs::msg::Motivation>("motivation", conbe::rt::Qos::Pipeline);
+//       node.subscribe<conbe_msgs::msg::Dopamine>("dopamine", conbe::rt::Qos::Pipeline,
+//           [pub](const conbe_msgs::msg::Dopamine& d) mutable { ... pub.publish(m); });
+//     });
+//   }
+//
+// Command line of every component:  [--params FILE] [--dds FILE] [name:=value ...] [--help]
+// One participant per process. Callbacks (subscriptions and timers) run one at a time on the thread
+// that calls spin(), in arrival order, so component code needs no locks. SIGINT/SIGTERM end spin();
+// the destructor deletes every DDS entity.
+
+#include "conbe/runtime/dds_config.hpp"
+#include "conbe/runtime/log.hpp"
+#include "conbe/runtime/parameters.hpp"
+#include "conbe/runtime/qos.hpp"
+#include "conbe/runtime/type_support.hpp"
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace conbe::rt {
+
+enum class Health : uint8_t { Ok = 0, Warn = 1, Error = 2, Stale = 3 };
+
+namespace detail {
+class NodeImpl;
+class WriterImpl;
+}  // namespace detail
+
+/// Writes one topic. Cheap to copy; valid while its Node lives.
+template <class T> class Publisher {
+ public:
+  Publisher() = default;
+  /// Checks the message's bounds (validate(msg), see type_support.hpp), then writes it.
+  /// Returns false if the sample could not be written (counted in diagnostics).
+  bool publish(const T& msg) const;
+  [[nodiscard]] int matched_subscribers() const;
+  [[nodiscard]] const std::string& topic() const;
+
+ private:
+  friend class Node;
+  explicit Publisher(std::shared_ptr<detail::WriterImpl> writer) : writer_(std::move(writer)) {}
+  std::shared_ptr<detail::WriterImpl> writer_;
+};
+
+/// Where an endpoint seen through discovery lives.
+struct EndpointInfo {
+  std::string topic;        // DDS name, "rt/conbe/..."
+  std::string type_name;
+  bool is_publisher = false;
+  std::string participant;  // participant (component) name
+  std::string host;
+  long pid = 0;
+  std::string guid;
+};
+
+struct NodeOptions {
+  bool install_signal_handlers = true;
+  bool heartbeat = true;  // 1 Hz diagnostics; off for pure tools such as conbe-monitor
+};
+
+class Node {
+ public:
+  /// Parses the command line, loads and validates `params`, creates the participant.
+  /// Throws ConfigError (bad parameters) or std::runtime_error (DDS could not start).
+  Node(std::string name, Parameters params, int argc, char** argv, NodeOptions options = {});
+  ~Node();
+  Node(const Node&) = delete;
+  Node& operator=(const Node&) = delete;
+
+  [[nodiscard]] const std::string& name() const;
+  [[nodiscard]] const Parameters& params() const;
+  [[nodiscard]] const Logger& log() const;
+  /// Arguments that were neither options nor name:=value (e.g. monitor subcommands).
+  [[nodiscard]] const std::vector<std::string>& positional_args() const;
+
+  /// `topic` is the ROS-style relative name ("features/head"); the DDS topic is "rt/conbe/<topic>".
+  /// A name starting with '/' is taken as absolute ("/rosout" -> "rt/rosout").
+  template <class T> Publisher<T> publisher(const std::string& topic, Qos qos);
+  template <class T> void subscribe(const std::string& topic, Qos qos, std::function<void(const T&)> callback);
+
+  /// A wall-clock timer, run on the spin thread. For the camera, the hardware and tools only:
+  /// pipeline components compute from their inputs' stamps.
+  void every(std::chrono::nanoseconds period, std::function<void()> callback);
+
+  /// Diagnostics: health level, a readable status, and key/values; published at 1 Hz on
+  /// `diagnostics` as one DiagnosticStatus named after the component.
+  void set_status(Health level, const std::string& message);
+  void set_value(const std::string& key, const std::string& value);
+  void set_value(const std::string& key, double value);
+
+  /// Runs callbacks until shutdown() or SIGINT/SIGTERM. Returns the exit code given to shutdown().
+  int spin();
+  void shutdown(int exit_code = 0);
+  [[nodiscard]] bool ok() const;
+
+  /// Waits (wall clock) until every listed topic has at least one remote publisher and one remote
+  /// subscriber, or the timeout passes. Returns whether it happened. Replay uses it before lockstep.
+  bool wait_for_topics(const std::vector<std::string>& topics, std::chrono::milliseconds timeout);
+  /// Every endpoint discovered so far (this participant's own included).
+  [[nodiscard]] std::vector<EndpointInfo> endpoints() const;
+  /// Subscribes to a topic of any registered type, delivering each sample as JSON (monitor tools).
+  void subscribe_json(const std::string& dds_topic, const std::string& type_name, Qos qos,
+                      std::function<void(const std::string& json)> callback);
+
+  [[nodiscard]] static std::string dds_topic_name(const std::string& topic);
+
+ private:
+  std::shared_ptr<detail::WriterImpl> make_writer(const std::string& topic, Qos qos, const TypeInfo& type);
+  void make_reader(const std::string& topic, Qos qos, const TypeInfo& type,
+                   std::function<void(const void*)> callback);
+  std::unique_ptr<detail::NodeImpl> impl_;
+};
+
+/// Runs a component: builds the Node, calls `setup`, spins, and turns every error into a clear
+/// message and a non-zero exit code (2 for bad configuration, 1 otherwise).
+int run_component(const std::string& name, Parameters params, int argc, char** argv,
+                  const std::function<void(Node&)>& setup, NodeOptions options = {});
+
+// ---- templates --------------------------------------------------------------------------------
+
+namespace detail {
+bool writer_write(const WriterImpl& writer, const void* sample);
+int writer_matched(const WriterImpl& writer);
+const std::string& writer_topic(const WriterImpl& writer);
+}  // namespace detail
+
+template <class T> bool Publisher<T>::publish(const T& msg) const {
+  validate(msg);  // throws std::invalid_argument on a bound violation: a developer's error
+  return detail::writer_write(*writer_, &msg);
+}
+template <class T> int Publisher<T>::matched_subscribers() const { return detail::writer_matched(*writer_); }
+template <class T> const std::string& Publisher<T>::topic() const { return detail::writer_topic(*writer_); }
+
+template <class T> Publisher<T> Node::publisher(const std::string& topic, Qos qos) {
+  return Publisher<T>(make_writer(topic, qos, type_info<T>()));
+}
+
+template <class T> void Node::subscribe(const std::string& topic, Qos qos, std::function<void(const T&)> callback) {
+  make_reader(topic, qos, type_info<T>(),
+              [cb = std::move(callback)](const void* sample) { cb(*static_cast<const T*>(sample)); });
+}
+
+}  // namespace conbe::rt
