@@ -1,0 +1,15 @@
+add_subdirectory(support)
+
+# Each test folder brings its own CMakeLists.txt.
+foreach(kind unit integration replay bench)
+  file(GLOB dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/${kind}/*)
+  list(SORT dirs)
+  foreach(dir ${dirs})
+    if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+      add_subdirectory(${dir})
+    endif()
+  endforeach()
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${kind}/CMakeLists.txt)
+    add_subdirectory(${kind})
+  endif()
+endforeach()

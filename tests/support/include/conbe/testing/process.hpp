@@ -1,0 +1,52 @@
+#pragma once
+// Real processes for integration tests: start an executable of build/bin, read what it printed,
+// signal it, wait for it. The destructor stops whatever is still running (SIGTERM, then SIGKILL),
+// so a failing test leaves no process behind.
+
+#include <sys/types.h>
+
+#include <chrono>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace conbe::testing {
+
+/// Full path of an executable in build/bin.
+[[nodiscard]] std::string bin(const std::string& name);
+
+/// A DDS domain id of its own for this test process (so parallel ctest runs do not hear each other).
+[[nodiscard]] int unique_domain_id();
+
+class Process {
+ public:
+  /// Starts argv[0] with the rest as arguments; stdout and stderr go (merged) to a log file.
+  /// `env` entries are added to the inherited environment; ROS_DOMAIN_ID is set to
+  /// unique_domain_id() unless `env` sets it.
+  explicit Process(std::vector<std::string> argv, std::map<std::string, std::string> env = {});
+  ~Process();
+  Process(const Process&) = delete;
+  Process& operator=(const Process&) = delete;
+  Process(Process&&) noexcept;
+  Process& operator=(Process&&) noexcept;
+
+  [[nodiscard]] pid_t pid() const { return pid_; }
+  [[nodiscard]] bool running();
+  void signal(int signo) const;
+  /// Waits for the exit; returns the exit code (128 + signal when killed), or nullopt on timeout.
+  std::optional<int> wait(std::chrono::milliseconds timeout);
+  /// SIGTERM, wait up to `grace`, then SIGKILL. Returns the exit code.
+  int stop(std::chrono::milliseconds grace = std::chrono::milliseconds(5000));
+  /// Everything printed so far.
+  [[nodiscard]] std::string output() const;
+  /// Waits until the output contains `text`; returns whether it did within the timeout.
+  bool wait_for_output(const std::string& text, std::chrono::milliseconds timeout);
+
+ private:
+  pid_t pid_ = -1;
+  std::optional<int> exit_code_;
+  std::string log_path_;
+};
+
+}  // namespace conbe::testing
