@@ -17,8 +17,9 @@ add_custom_command(
   OUTPUT ${gen_sources} ${gen_headers}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${gen_dir}
   COMMAND ${FASTDDSGEN} -typeros2 -replace -I ${CMAKE_CURRENT_SOURCE_DIR} -d ${gen_dir} ${idl_files}
+  COMMAND ${CMAKE_COMMAND} -DDIR=${gen_dir} -P ${CMAKE_CURRENT_SOURCE_DIR}/flatten_includes.cmake
   WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
-  DEPENDS ${idl_files}
+  DEPENDS ${idl_files} flatten_includes.cmake
   COMMENT "fastddsgen: generating C++ for ${CMAKE_CURRENT_SOURCE_DIR}"
   VERBATIM)
 

@@ -68,6 +68,7 @@ struct EndpointInfo {
 struct NodeOptions {
   bool install_signal_handlers = true;
   bool heartbeat = true;  // 1 Hz diagnostics; off for pure tools such as conbe-monitor
+  bool observer = false;  // sees every endpoint of the domain, also through a discovery server (monitor)
 };
 
 class Node {

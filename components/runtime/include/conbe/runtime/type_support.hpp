@@ -19,7 +19,10 @@
 #include <ServoStates.h>
 #include <TransitionMatrix.h>
 
+#include <fastrtps/utils/fixed_size_string.hpp>
+
 #include <functional>
+#include <stdexcept>
 #include <memory>
 #include <string>
 #include <vector>
@@ -61,5 +64,15 @@ CONBE_DECLARE_TYPE(diagnostic_msgs::msg::DiagnosticArray)
 /// Every registered type, for tools that pick a type by its DDS name.
 [[nodiscard]] const std::vector<const TypeInfo*>& all_types();
 [[nodiscard]] const TypeInfo* find_type(const std::string& dds_type_name);
+
+}  // namespace conbe::rt
+
+namespace conbe::rt {
+
+/// Assigns to a bounded IDL string (string<N>), refusing text that would be silently truncated.
+template <size_t N> eprosima::fastrtps::fixed_string<N> bounded(const std::string& text) {
+  if (text.size() > N) throw std::invalid_argument("'" + text + "' is longer than the IDL bound " + std::to_string(N));
+  return eprosima::fastrtps::fixed_string<N>(text);
+}
 
 }  // namespace conbe::rt

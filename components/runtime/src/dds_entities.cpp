@@ -1,0 +1,185 @@
+#include "dds_entities.hpp"
+
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
+
+#include <unistd.h>
+
+#include <stdexcept>
+
+namespace conbe::rt {
+
+const char* to_string(Qos qos) {
+  switch (qos) {
+    case Qos::Pipeline: return "pipeline";
+    case Qos::State: return "state";
+    case Qos::Command: return "command";
+    case Qos::Diagnostics: return "diagnostics";
+    case Qos::Sensor: return "sensor";
+  }
+  return "?";
+}
+
+namespace detail {
+
+namespace dds = eprosima::fastdds::dds;
+namespace rtps = eprosima::fastrtps::rtps;
+
+namespace {
+
+// The well-known GUID prefix of discovery server id 0 (fast-discovery-server -i 0).
+constexpr const char* kServerGuidPrefix = "44.53.00.5f.45.50.52.4f.53.49.4d.41";
+// Initial peers: the unicast discovery ports of participant ids 0..kPeerParticipants-1 (RTPS port
+// mapping PB + DG * domain + d1 + PG * id = 7400 + 250 d + 10 + 2 id).
+constexpr int kPeerParticipants = 24;
+
+rtps::Locator_t udp_locator(const std::string& address, uint32_t port) {
+  rtps::Locator_t loc;
+  loc.kind = LOCATOR_KIND_UDPv4;
+  eprosima::fastrtps::rtps::IPLocator::setIPv4(loc, address);
+  loc.port = port;
+  return loc;
+}
+
+dds::DomainParticipantQos participant_qos(const std::string& name, const DdsConfig& config, bool observer,
+                                          const std::string& host) {
+  dds::DomainParticipantQos qos = dds::PARTICIPANT_QOS_DEFAULT;
+  qos.name(name);
+  qos.properties().properties().emplace_back("conbe.host", host, true);
+  qos.properties().properties().emplace_back("conbe.pid", std::to_string(getpid()), true);
+
+  auto& builtin = qos.wire_protocol().builtin;
+  // A crashed peer is noticed after the lease: 4 s instead of Fast DDS's 20 s.
+  builtin.discovery_config.leaseDuration = eprosima::fastrtps::Duration_t(4, 0);
+  builtin.discovery_config.leaseDuration_announcementperiod = eprosima::fastrtps::Duration_t(1, 0);
+
+  qos.transport().use_builtin_transports = false;
+  auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+  for (const auto& iface : config.interfaces) udp->interfaceWhiteList.push_back(iface);
+  qos.transport().user_transports.push_back(udp);
+  if (config.shared_memory)
+    qos.transport().user_transports.push_back(std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
+
+  switch (config.discovery) {
+    case Discovery::Multicast: break;
+    case Discovery::Peers: {
+      const uint32_t base = 7400 + 250 * static_cast<uint32_t>(config.domain_id) + 10;
+      for (const auto& peer : config.peers)
+        for (int id = 0; id < kPeerParticipants; ++id)
+          builtin.initialPeersList.push_back(udp_locator(peer, base + 2 * static_cast<uint32_t>(id)));
+      break;
+    }
+    case Discovery::Server: {
+      builtin.discovery_config.discoveryProtocol =
+          observer ? rtps::DiscoveryProtocol_t::SUPER_CLIENT : rtps::DiscoveryProtocol_t::CLIENT;
+      rtps::RemoteServerAttributes server;
+      server.ReadguidPrefix(kServerGuidPrefix);
+      server.metatrafficUnicastLocatorList.push_back(
+          udp_locator(config.server_address, static_cast<uint32_t>(config.server_port)));
+      builtin.discovery_config.m_DiscoveryServers.push_back(server);
+      break;
+    }
+  }
+  return qos;
+}
+
+template <class EntityQos> void apply_common(EntityQos& q, Qos qos) {
+  switch (qos) {
+    case Qos::Pipeline:
+      q.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
+      q.durability().kind = dds::VOLATILE_DURABILITY_QOS;
+      q.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+      q.history().depth = kPipelineDepth;
+      break;
+    case Qos::State:
+      q.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
+      q.durability().kind = dds::TRANSIENT_LOCAL_DURABILITY_QOS;
+      q.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+      q.history().depth = 1;
+      break;
+    case Qos::Command:
+      q.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
+      q.durability().kind = dds::VOLATILE_DURABILITY_QOS;
+      q.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+      q.history().depth = 1;
+      break;
+    case Qos::Diagnostics:
+      q.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
+      q.durability().kind = dds::VOLATILE_DURABILITY_QOS;
+      q.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+      q.history().depth = 10;
+      break;
+    case Qos::Sensor:
+      q.reliability().kind = dds::BEST_EFFORT_RELIABILITY_QOS;
+      q.durability().kind = dds::VOLATILE_DURABILITY_QOS;
+      q.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+      q.history().depth = 1;
+      break;
+  }
+}
+
+}  // namespace
+
+DdsEntities::DdsEntities(const std::string& name, const DdsConfig& config, bool observer, const std::string& host,
+                         dds::DomainParticipantListener* listener) {
+  auto* factory = dds::DomainParticipantFactory::get_instance();
+  participant_ = factory->create_participant(config.domain_id, participant_qos(name, config, observer, host), listener,
+                                             dds::StatusMask::none());
+  if (!participant_) throw std::runtime_error("cannot create the DDS participant (domain " +
+                                              std::to_string(config.domain_id) + ")");
+  publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
+  if (!publisher_ || !subscriber_) throw std::runtime_error("cannot create the DDS publisher/subscriber");
+}
+
+DdsEntities::~DdsEntities() {
+  if (!participant_) return;
+  participant_->set_listener(nullptr);
+  participant_->delete_contained_entities();
+  dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+dds::Topic* DdsEntities::topic(const std::string& dds_topic, const TypeInfo& type) {
+  if (auto it = topics_.find(dds_topic); it != topics_.end()) {
+    if (it->second->get_type_name() != type.name)
+      throw std::logic_error("topic " + dds_topic + " used with two types: " + it->second->get_type_name() + " and " +
+                             type.name);
+    return it->second;
+  }
+  if (!participant_->find_type(type.name).get()) {
+    dds::TypeSupport support;
+    static_cast<std::shared_ptr<dds::TopicDataType>&>(support) = type.make_type();
+    if (support.register_type(participant_) != ReturnCode_t::RETCODE_OK)
+      throw std::runtime_error("cannot register type " + type.name);
+  }
+  dds::Topic* t = participant_->create_topic(dds_topic, type.name, dds::TOPIC_QOS_DEFAULT);
+  if (!t) throw std::runtime_error("cannot create topic " + dds_topic);
+  topics_[dds_topic] = t;
+  return t;
+}
+
+dds::DataWriter* DdsEntities::create_writer(const std::string& dds_topic, Qos qos, const TypeInfo& type) {
+  std::lock_guard lock(mutex_);
+  dds::DataWriterQos wq = dds::DATAWRITER_QOS_DEFAULT;
+  apply_common(wq, qos);
+  // Repair lost samples quickly: a heartbeat every 100 ms instead of Fast DDS's 3 s.
+  wq.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 100'000'000);
+  dds::DataWriter* w = publisher_->create_datawriter(topic(dds_topic, type), wq);
+  if (!w) throw std::runtime_error("cannot create a writer on " + dds_topic);
+  return w;
+}
+
+dds::DataReader* DdsEntities::create_reader(const std::string& dds_topic, Qos qos, const TypeInfo& type,
+                                            dds::DataReaderListener* listener) {
+  std::lock_guard lock(mutex_);
+  dds::DataReaderQos rq = dds::DATAREADER_QOS_DEFAULT;
+  apply_common(rq, qos);
+  dds::DataReader* r =
+      subscriber_->create_datareader(topic(dds_topic, type), rq, listener, dds::StatusMask::data_available());
+  if (!r) throw std::runtime_error("cannot create a reader on " + dds_topic);
+  return r;
+}
+
+}  // namespace detail
+}  // namespace conbe::rt

@@ -1,0 +1,52 @@
+#pragma once
+// The DDS entities of one process: its participant (built from DdsConfig, without XML), one
+// publisher, one subscriber, the topics, and the mapping of the named QoS profiles to DDS QoS.
+// Internal to the runtime.
+
+#include "conbe/runtime/dds_config.hpp"
+#include "conbe/runtime/qos.hpp"
+#include "conbe/runtime/type_support.hpp"
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+
+#include <map>
+#include <mutex>
+#include <string>
+
+namespace conbe::rt::detail {
+
+/// Depth of the pipeline topics' history (see qos.hpp); lockstep replay keeps fewer frames in flight.
+inline constexpr int kPipelineDepth = 32;
+
+class DdsEntities {
+ public:
+  DdsEntities(const std::string& name, const DdsConfig& config, bool observer, const std::string& host,
+              eprosima::fastdds::dds::DomainParticipantListener* listener);
+  ~DdsEntities();  // deletes every entity
+  DdsEntities(const DdsEntities&) = delete;
+  DdsEntities& operator=(const DdsEntities&) = delete;
+
+  eprosima::fastdds::dds::DataWriter* create_writer(const std::string& dds_topic, Qos qos, const TypeInfo& type);
+  eprosima::fastdds::dds::DataReader* create_reader(const std::string& dds_topic, Qos qos, const TypeInfo& type,
+                                                    eprosima::fastdds::dds::DataReaderListener* listener);
+
+ private:
+  eprosima::fastdds::dds::Topic* topic(const std::string& dds_topic, const TypeInfo& type);
+
+  std::mutex mutex_;
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+};
+
+}  // namespace conbe::rt::detail

@@ -1,0 +1,549 @@
+// The component runtime: the only code of conbe that creates DDS entities.
+#include "conbe/runtime/node.hpp"
+
+#include "conbe/runtime/time.hpp"
+#include "dds_entities.hpp"
+
+#include <DiagnosticArrayPubSubTypes.h>
+
+#include <pthread.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <condition_variable>
+#include <cstring>
+#include <iostream>
+#include <list>
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <thread>
+
+namespace conbe::rt {
+
+namespace dds = eprosima::fastdds::dds;
+
+namespace detail {
+
+std::string hostname() {
+  char name[256] = {};
+  if (gethostname(name, sizeof(name) - 1) != 0) return "unknown";
+  return name;
+}
+
+class WriterImpl {
+ public:
+  WriterImpl(dds::DataWriter* writer, std::string topic) : writer_(writer), topic_(std::move(topic)) {}
+  bool write(const void* sample) {
+    const bool ok = writer_->write(const_cast<void*>(sample));
+    (ok ? written_ : failed_).fetch_add(1);
+    return ok;
+  }
+  int matched() const {
+    dds::PublicationMatchedStatus status;
+    writer_->get_publication_matched_status(status);
+    return status.current_count;
+  }
+  const std::string& topic() const { return topic_; }
+  uint64_t written() const { return written_.load(); }
+  uint64_t failed() const { return failed_.load(); }
+
+ private:
+  dds::DataWriter* writer_;
+  std::string topic_;
+  std::atomic<uint64_t> written_{0};
+  std::atomic<uint64_t> failed_{0};
+};
+
+bool writer_write(const WriterImpl& writer, const void* sample) { return const_cast<WriterImpl&>(writer).write(sample); }
+int writer_matched(const WriterImpl& writer) { return writer.matched(); }
+const std::string& writer_topic(const WriterImpl& writer) { return writer.topic(); }
+
+struct Timer {
+  std::chrono::nanoseconds period;
+  std::chrono::steady_clock::time_point next_due;
+  std::function<void()> callback;
+};
+
+struct ParticipantRecord {
+  std::string name;
+  std::string host;
+  long pid = 0;
+};
+
+/// Runs every callback on one thread: subscriptions flag themselves ready from DDS threads, and
+/// spin() takes their samples in turn.
+class Executor {
+ public:
+  size_t add_source() {
+    std::lock_guard lock(mutex_);
+    ready_.push_back(false);
+    return ready_.size() - 1;
+  }
+  void notify_ready(size_t source) {
+    {
+      std::lock_guard lock(mutex_);
+      ready_[source] = true;
+    }
+    cv_.notify_one();
+  }
+  void add_timer(std::chrono::nanoseconds period, std::function<void()> cb) {
+    std::lock_guard lock(mutex_);
+    timers_.push_back({period, std::chrono::steady_clock::now() + period, std::move(cb)});
+    cv_.notify_one();
+  }
+  void stop(int exit_code) {
+    {
+      std::lock_guard lock(mutex_);
+      if (!stopped_) exit_code_ = exit_code;
+      stopped_ = true;
+    }
+    cv_.notify_all();
+  }
+  bool stopped() const {
+    std::lock_guard lock(mutex_);
+    return stopped_;
+  }
+  int exit_code() const {
+    std::lock_guard lock(mutex_);
+    return exit_code_;
+  }
+
+  /// Waits for work and returns it: the ready sources and the due timers' callbacks.
+  bool next(std::vector<size_t>& sources, std::vector<std::function<void()>*>& due) {
+    sources.clear();
+    due.clear();
+    std::unique_lock lock(mutex_);
+    while (!stopped_) {
+      const auto now = std::chrono::steady_clock::now();
+      auto wake = now + std::chrono::seconds(1);
+      for (auto& t : timers_) {
+        if (t.next_due <= now) {
+          due.push_back(&t.callback);
+          t.next_due += t.period;
+          if (t.next_due < now) t.next_due = now + t.period;  // fell behind: skip, do not burst
+        }
+        wake = std::min(wake, t.next_due);
+      }
+      for (size_t i = 0; i < ready_.size(); ++i)
+        if (ready_[i]) {
+          ready_[i] = false;
+          sources.push_back(i);
+        }
+      if (!sources.empty() || !due.empty()) return true;
+      cv_.wait_until(lock, wake);
+    }
+    return false;
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  std::condition_variable cv_;
+  std::vector<bool> ready_;
+  std::list<Timer> timers_;  // stable addresses: next() hands out pointers to callbacks
+  bool stopped_ = false;
+  int exit_code_ = 0;
+};
+
+class ReaderListener : public dds::DataReaderListener {
+ public:
+  ReaderListener(Executor& executor, size_t source) : executor_(executor), source_(source) {}
+  void on_data_available(dds::DataReader*) override { executor_.notify_ready(source_); }
+
+ private:
+  Executor& executor_;
+  size_t source_;
+};
+
+struct ReaderEntry {
+  dds::DataReader* reader = nullptr;
+  std::shared_ptr<void> sample;
+  std::function<void(const void*)> callback;
+  std::unique_ptr<ReaderListener> listener;
+  uint64_t received = 0;
+};
+
+class DiscoveryListener : public dds::DomainParticipantListener {
+ public:
+  void on_participant_discovery(dds::DomainParticipant*, eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+    using Status = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
+    const std::string prefix = guid_prefix(info.info.m_guid);
+    std::lock_guard lock(mutex_);
+    if (info.status == Status::REMOVED_PARTICIPANT || info.status == Status::DROPPED_PARTICIPANT) {
+      participants_.erase(prefix);
+      for (auto it = endpoints_.begin(); it != endpoints_.end();)
+        it = it->first.rfind(prefix, 0) == 0 ? endpoints_.erase(it) : std::next(it);
+    } else {
+      ParticipantRecord rec;
+      rec.name = info.info.m_participantName.to_string();
+      for (auto prop : info.info.m_properties) {
+        if (prop.first() == "conbe.host") rec.host = prop.second();
+        if (prop.first() == "conbe.pid") rec.pid = std::atol(prop.second().c_str());
+      }
+      participants_[prefix] = rec;
+    }
+    cv_.notify_all();
+  }
+  void on_subscriber_discovery(dds::DomainParticipant*, eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override {
+    using Status = eprosima::fastrtps::rtps::ReaderDiscoveryInfo;
+    record(info.status == Status::REMOVED_READER, false, info.info.guid(), info.info.topicName().to_string(),
+           info.info.typeName().to_string());
+  }
+  void on_publisher_discovery(dds::DomainParticipant*, eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override {
+    using Status = eprosima::fastrtps::rtps::WriterDiscoveryInfo;
+    record(info.status == Status::REMOVED_WRITER, true, info.info.guid(), info.info.topicName().to_string(),
+           info.info.typeName().to_string());
+  }
+
+  void add_local(const eprosima::fastrtps::rtps::GUID_t& guid, bool is_publisher, const std::string& topic,
+                 const std::string& type, const ParticipantRecord& self) {
+    std::lock_guard lock(mutex_);
+    participants_[guid_prefix(guid)] = self;
+    endpoints_[to_string(guid)] = {topic, type, is_publisher, "", "", 0, to_string(guid)};
+    cv_.notify_all();
+  }
+
+  std::vector<EndpointInfo> endpoints() const {
+    std::lock_guard lock(mutex_);
+    return resolved();
+  }
+
+  bool wait_for(const std::vector<std::string>& topics, std::chrono::milliseconds timeout, const Executor& executor) {
+    std::unique_lock lock(mutex_);
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    auto complete = [&] {
+      for (const auto& t : topics) {
+        bool pub = false, sub = false;
+        for (const auto& [guid, e] : endpoints_)
+          if (e.topic == t) (e.is_publisher ? pub : sub) = true;
+        if (!pub || !sub) return false;
+      }
+      return true;
+    };
+    while (!complete()) {
+      if (executor.stopped() || std::chrono::steady_clock::now() >= deadline) return false;
+      cv_.wait_for(lock, std::chrono::milliseconds(50));
+    }
+    return true;
+  }
+
+  static std::string to_string(const eprosima::fastrtps::rtps::GUID_t& guid) {
+    std::ostringstream out;
+    out << guid;
+    return out.str();
+  }
+
+ private:
+  static std::string guid_prefix(const eprosima::fastrtps::rtps::GUID_t& guid) {
+    std::ostringstream out;
+    out << guid.guidPrefix;
+    return out.str();
+  }
+  void record(bool removed, bool is_publisher, const eprosima::fastrtps::rtps::GUID_t& guid, const std::string& topic,
+              const std::string& type) {
+    std::lock_guard lock(mutex_);
+    if (removed) {
+      endpoints_.erase(to_string(guid));
+    } else {
+      endpoints_[to_string(guid)] = {topic, type, is_publisher, "", "", 0, to_string(guid)};
+    }
+    cv_.notify_all();
+  }
+  std::vector<EndpointInfo> resolved() const {
+    std::vector<EndpointInfo> out;
+    for (const auto& [guid, e] : endpoints_) {
+      EndpointInfo info = e;
+      for (const auto& [prefix, p] : participants_)
+        if (guid.rfind(prefix, 0) == 0) {
+          info.participant = p.name;
+          info.host = p.host;
+          info.pid = p.pid;
+        }
+      out.push_back(info);
+    }
+    return out;
+  }
+
+  mutable std::mutex mutex_;
+  std::condition_variable cv_;
+  std::map<std::string, ParticipantRecord> participants_;  // by GUID prefix
+  std::map<std::string, EndpointInfo> endpoints_;          // by GUID
+};
+
+class HelpRequested : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct CommandLine {
+  std::string params_file;
+  std::string dds_file;
+  std::vector<std::string> overrides;
+  std::vector<std::string> positional;
+  bool help = false;
+};
+
+CommandLine parse_command_line(int argc, char** argv) {
+  CommandLine cl;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    auto value = [&](const char* option) {
+      if (i + 1 >= argc) throw ConfigError(std::string("command line: ") + option + " needs a file");
+      return std::string(argv[++i]);
+    };
+    if (arg == "--params") cl.params_file = value("--params");
+    else if (arg.rfind("--params=", 0) == 0) cl.params_file = arg.substr(9);
+    else if (arg == "--dds") cl.dds_file = value("--dds");
+    else if (arg.rfind("--dds=", 0) == 0) cl.dds_file = arg.substr(6);
+    else if (arg == "--help" || arg == "-h") cl.help = true;
+    else if (arg.find(":=") != std::string::npos) cl.overrides.push_back(arg);
+    else cl.positional.push_back(arg);
+  }
+  return cl;
+}
+
+class NodeImpl {
+ public:
+  NodeImpl(std::string name, Parameters params, int argc, char** argv, NodeOptions options)
+      : name_(std::move(name)), params_(std::move(params)), log_(name_), options_(options) {
+    if (const char* level = std::getenv("CONBE_LOG_LEVEL"); level && std::string(level) == "debug")
+      log_.set_threshold(LogLevel::Debug);
+    const CommandLine cl = parse_command_line(argc, argv);
+    if (cl.help) throw HelpRequested(params_.describe());
+    positional_ = cl.positional;
+    params_.load(cl.params_file, cl.overrides);
+    dds_config_ = DdsConfig::load(cl.dds_file);
+    self_.name = name_;
+    self_.host = hostname();
+    self_.pid = static_cast<long>(getpid());
+
+    if (options_.install_signal_handlers) {
+      // Block the stop signals in every thread (DDS threads inherit the mask from this one), and
+      // take them synchronously on a thread of our own.
+      sigemptyset(&stop_signals_);
+      sigaddset(&stop_signals_, SIGINT);
+      sigaddset(&stop_signals_, SIGTERM);
+      pthread_sigmask(SIG_BLOCK, &stop_signals_, nullptr);
+      signal_thread_ = std::thread([this] { wait_for_signals(); });
+    }
+
+    dds_ = std::make_unique<DdsEntities>(name_, dds_config_, options_.observer, self_.host, &discovery_);
+    if (options_.heartbeat) start_heartbeat();
+  }
+
+  ~NodeImpl() {
+    executor_.stop(executor_.exit_code());
+    signal_thread_stop_ = true;
+    if (signal_thread_.joinable()) signal_thread_.join();
+    readers_.clear();  // after the entities are gone (see DdsEntities' destructor), listeners may go
+    dds_.reset();
+  }
+
+  void wait_for_signals() {
+    const timespec tick{0, 100'000'000};
+    while (!signal_thread_stop_) {
+      const int sig = sigtimedwait(&stop_signals_, nullptr, &tick);
+      if (sig == SIGINT || sig == SIGTERM) {
+        log_.info("received ", sig == SIGINT ? "SIGINT" : "SIGTERM", ", shutting down");
+        executor_.stop(0);
+      }
+    }
+  }
+
+  std::shared_ptr<WriterImpl> make_writer(const std::string& topic, Qos qos, const TypeInfo& type) {
+    const std::string dds_name = Node::dds_topic_name(topic);
+    dds::DataWriter* w = dds_->create_writer(dds_name, qos, type);
+    discovery_.add_local(w->guid(), true, dds_name, type.name, self_);
+    auto writer = std::make_shared<WriterImpl>(w, dds_name);
+    std::lock_guard lock(mutex_);
+    writers_.push_back(writer);
+    return writer;
+  }
+
+  void make_reader(const std::string& dds_name, Qos qos, const TypeInfo& type, std::function<void(const void*)> cb) {
+    auto entry = std::make_unique<ReaderEntry>();
+    entry->sample = type.make_sample();
+    entry->callback = std::move(cb);
+    const size_t source = executor_.add_source();
+    entry->listener = std::make_unique<ReaderListener>(executor_, source);
+    std::lock_guard lock(mutex_);
+    readers_.push_back(std::move(entry));
+    ReaderEntry& e = *readers_.back();
+    e.reader = dds_->create_reader(dds_name, qos, type, e.listener.get());
+    discovery_.add_local(e.reader->guid(), false, dds_name, type.name, self_);
+    // Samples may have arrived between creation and now.
+    executor_.notify_ready(source);
+  }
+
+  int spin() {
+    std::vector<size_t> sources;
+    std::vector<std::function<void()>*> due;
+    while (executor_.next(sources, due)) {
+      for (auto* cb : due) (*cb)();
+      for (size_t s : sources) drain(s);
+    }
+    return executor_.exit_code();
+  }
+
+  void drain(size_t source) {
+    ReaderEntry* e = nullptr;
+    {
+      std::lock_guard lock(mutex_);
+      e = readers_[source].get();
+    }
+    dds::SampleInfo info;
+    while (!executor_.stopped() && e->reader->take_next_sample(e->sample.get(), &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      ++e->received;
+      e->callback(e->sample.get());
+    }
+  }
+
+  void start_heartbeat() {
+    auto writer = make_writer("/diagnostics", Qos::Diagnostics, type_info<diagnostic_msgs::msg::DiagnosticArray>());
+    executor_.add_timer(std::chrono::seconds(1), [this, writer] {
+      diagnostic_msgs::msg::DiagnosticArray array;
+      array.header().stamp(time_from_ns(wall_clock_ns()));
+      diagnostic_msgs::msg::DiagnosticStatus status;
+      std::lock_guard lock(mutex_);
+      status.level(static_cast<uint8_t>(health_));
+      status.name(name_);
+      status.message(status_message_);
+      status.hardware_id(self_.host);
+      auto add = [&status](const std::string& k, const std::string& v) {
+        diagnostic_msgs::msg::KeyValue kv;
+        kv.key(k);
+        kv.value(v);
+        status.values().push_back(kv);
+      };
+      add("pid", std::to_string(self_.pid));
+      uint64_t published = 0, failed = 0, received = 0;
+      for (const auto& w : writers_) {
+        published += w->written();
+        failed += w->failed();
+      }
+      for (const auto& r : readers_) received += r->received;
+      add("samples_published", std::to_string(published));
+      add("samples_failed", std::to_string(failed));
+      add("samples_received", std::to_string(received));
+      for (const auto& [k, v] : values_) add(k, v);
+      array.status().push_back(status);
+      writer->write(&array);
+    });
+  }
+
+  std::string name_;
+  Parameters params_;
+  Logger log_;
+  NodeOptions options_;
+  DdsConfig dds_config_;
+  ParticipantRecord self_;
+  std::vector<std::string> positional_;
+
+  mutable std::mutex mutex_;
+  Health health_ = Health::Ok;
+  std::string status_message_ = "running";
+  std::map<std::string, std::string> values_;
+
+  Executor executor_;
+  DiscoveryListener discovery_;
+  std::vector<std::shared_ptr<WriterImpl>> writers_;
+  std::vector<std::unique_ptr<ReaderEntry>> readers_;
+  std::unique_ptr<DdsEntities> dds_;  // declared last: destroyed first, before listeners
+
+  sigset_t stop_signals_{};
+  std::atomic<bool> signal_thread_stop_{false};
+  std::thread signal_thread_;
+};
+
+}  // namespace detail
+
+Node::Node(std::string name, Parameters params, int argc, char** argv, NodeOptions options)
+    : impl_(std::make_unique<detail::NodeImpl>(std::move(name), std::move(params), argc, argv, options)) {}
+
+Node::~Node() = default;
+
+const std::string& Node::name() const { return impl_->name_; }
+const Parameters& Node::params() const { return impl_->params_; }
+const Logger& Node::log() const { return impl_->log_; }
+const std::vector<std::string>& Node::positional_args() const { return impl_->positional_; }
+
+std::string Node::dds_topic_name(const std::string& topic) {
+  if (!topic.empty() && topic[0] == '/') return "rt" + topic;
+  return "rt/conbe/" + topic;
+}
+
+std::shared_ptr<detail::WriterImpl> Node::make_writer(const std::string& topic, Qos qos, const TypeInfo& type) {
+  return impl_->make_writer(topic, qos, type);
+}
+
+void Node::make_reader(const std::string& topic, Qos qos, const TypeInfo& type, std::function<void(const void*)> cb) {
+  impl_->make_reader(dds_topic_name(topic), qos, type, std::move(cb));
+}
+
+void Node::subscribe_json(const std::string& dds_topic, const std::string& type_name, Qos qos,
+                          std::function<void(const std::string&)> callback) {
+  const TypeInfo* type = find_type(type_name);
+  if (!type) throw std::runtime_error("unknown type '" + type_name + "' on topic " + dds_topic);
+  impl_->make_reader(dds_topic, qos, *type,
+                     [type, cb = std::move(callback)](const void* sample) { cb(type->to_json(sample)); });
+}
+
+void Node::every(std::chrono::nanoseconds period, std::function<void()> callback) {
+  impl_->executor_.add_timer(period, std::move(callback));
+}
+
+void Node::set_status(Health level, const std::string& message) {
+  std::lock_guard lock(impl_->mutex_);
+  impl_->health_ = level;
+  impl_->status_message_ = message;
+}
+
+void Node::set_value(const std::string& key, const std::string& value) {
+  std::lock_guard lock(impl_->mutex_);
+  impl_->values_[key] = value;
+}
+
+void Node::set_value(const std::string& key, double value) {
+  std::ostringstream out;
+  out << value;
+  set_value(key, out.str());
+}
+
+int Node::spin() { return impl_->spin(); }
+void Node::shutdown(int exit_code) { impl_->executor_.stop(exit_code); }
+bool Node::ok() const { return !impl_->executor_.stopped(); }
+
+bool Node::wait_for_topics(const std::vector<std::string>& topics, std::chrono::milliseconds timeout) {
+  std::vector<std::string> dds_names;
+  for (const auto& t : topics) dds_names.push_back(dds_topic_name(t));
+  return impl_->discovery_.wait_for(dds_names, timeout, impl_->executor_);
+}
+
+std::vector<EndpointInfo> Node::endpoints() const { return impl_->discovery_.endpoints(); }
+
+int run_component(const std::string& name, Parameters params, int argc, char** argv,
+                  const std::function<void(Node&)>& setup, NodeOptions options) {
+  try {
+    Node node(name, std::move(params), argc, argv, options);
+    setup(node);
+    const int code = node.spin();
+    node.log().info("stopped");
+    return code;
+  } catch (const detail::HelpRequested& help) {
+    std::cout << "usage: conbe-" << name << " [--params FILE] [--dds FILE] [name:=value ...]\n\nparameters:\n"
+              << help.what();
+    return 0;
+  } catch (const ConfigError& e) {
+    Logger(name).error("configuration error: ", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    Logger(name).error(e.what());
+    return 1;
+  }
+}
+
+}  // namespace conbe::rt
