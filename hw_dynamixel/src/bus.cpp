@@ -1,0 +1,182 @@
+#include "conbe/hw_dynamixel/bus.hpp"
+
+#include "conbe/hw_dynamixel/error_bits.hpp"
+#include "conbe/hw_dynamixel/wire_timing.hpp"
+
+#include <algorithm>
+
+namespace conbe::hw {
+
+const char* to_string(TxResult r) {
+  switch (r) {
+    case TxResult::Ok: return "ok";
+    case TxResult::Timeout: return "timeout";
+    case TxResult::Corrupt: return "corrupt reply";
+    case TxResult::ServoError: return "servo error";
+    case TxResult::IoError: return "i/o error";
+    case TxResult::BadRequest: return "bad request";
+  }
+  return "?";
+}
+
+Bus::Bus(Transport& transport, BusOptions options) : transport_(transport), options_(options) {}
+
+void Bus::set_return_delay_s(uint8_t id, double delay_s) { servo(id).return_delay_s = delay_s; }
+void Bus::set_status_return_level(uint8_t id, uint8_t level) { servo(id).status_return_level = level; }
+
+TxResult Bus::send_only(const Bytes& packet) {
+  parser_.reset();
+  transport_.discard_input();
+  const double baud = transport_.baud_bps();
+  const auto start = Clock::now();
+  const auto deadline = start + to_duration(wire_time_s(packet.size(), baud) + options_.timeout_margin_s);
+  if (transport_.write_all(packet, deadline) != IoResult::Ok) {
+    ++totals_.io_errors;
+    return TxResult::IoError;
+  }
+  // write() returns before the UART has sent the bytes: the next request queues behind them.
+  line_busy_until_ = std::max(start, line_busy_until_) + to_duration(wire_time_s(packet.size(), baud));
+  if (options_.echo) {
+    // Consume our echo now so it cannot be mistaken for the next request's reply.
+    parser_.expect_echo(packet);
+    const auto echo_deadline = start + to_duration(2 * wire_time_s(packet.size(), baud) + options_.timeout_margin_s);
+    Frame frame;
+    while (parser_.echo_pending()) {
+      size_t n = 0;
+      const IoResult r = transport_.read_some(rx_, n, echo_deadline);
+      if (n > 0) {
+        parser_.push(std::span<const uint8_t>(rx_.data(), n));
+        while (parser_.next(frame) != ParseResult::NeedMore) {
+        }
+      }
+      if (r != IoResult::Ok) break;
+    }
+  }
+  return TxResult::Ok;
+}
+
+TxResult Bus::transact(uint8_t id, const Bytes& packet, size_t reply_params, Reply& reply) {
+  ServoInfo& info = servo(id);
+  const double baud = transport_.baud_bps();
+  const size_t reply_bytes = reply_params + kStatusOverheadBytes;
+  const size_t out_bytes = packet.size() * (options_.echo ? 2 : 1);
+  const double timeout_s = reply_timeout_s(out_bytes, reply_bytes, baud, info.return_delay_s, options_.timeout_margin_s);
+  TxResult last = TxResult::Timeout;
+  for (int attempt = 0; attempt <= options_.max_retries; ++attempt) {
+    if (attempt > 0) {
+      ++info.counters.retries;
+      ++totals_.retries;
+    }
+    ++info.counters.requests;
+    ++totals_.requests;
+    parser_.reset();
+    transport_.discard_input();
+    if (options_.echo) parser_.expect_echo(packet);
+    const auto start = std::max(Clock::now(), line_busy_until_);
+    const auto deadline = start + to_duration(timeout_s);
+    if (transport_.write_all(packet, deadline) != IoResult::Ok) {
+      ++totals_.io_errors;
+      return TxResult::IoError;
+    }
+    bool retry = false;
+    Frame frame;
+    while (!retry) {
+      ParseResult pr = parser_.next(frame);
+      if (pr == ParseResult::NeedMore) {
+        size_t n = 0;
+        const IoResult io = transport_.read_some(rx_, n, deadline);
+        if (n > 0) parser_.push(std::span<const uint8_t>(rx_.data(), n));
+        if (io == IoResult::Error) {
+          ++totals_.io_errors;
+          return TxResult::IoError;
+        }
+        if (io == IoResult::Timeout && n == 0) {
+          ++info.counters.timeouts;
+          ++totals_.timeouts;
+          return TxResult::Timeout;
+        }
+        continue;
+      }
+      if (pr == ParseResult::ChecksumError) {
+        ++info.counters.checksum_errors;
+        ++totals_.checksum_errors;
+        last = TxResult::Corrupt;
+        retry = true;
+        break;
+      }
+      if (frame.id != id) {
+        ++totals_.stray_replies;
+        continue;
+      }
+      if (frame.params.size() != reply_params) {
+        ++info.counters.checksum_errors;
+        ++totals_.checksum_errors;
+        last = TxResult::Corrupt;
+        retry = true;
+        break;
+      }
+      info.counters.last_error = frame.code;
+      if (frame.code != 0) {
+        ++info.counters.error_replies;
+        ++totals_.error_replies;
+      }
+      reply.error = frame.code;
+      reply.params = std::move(frame.params);
+      if (worth_retry(reply.error)) {
+        last = TxResult::ServoError;
+        retry = true;
+        break;
+      }
+      return TxResult::Ok;
+    }
+  }
+  return last;
+}
+
+TxResult Bus::ping(uint8_t id, Reply& reply) {
+  Bytes packet;
+  if (encode_ping(id, packet) != EncodeResult::Ok || id > kMaxId) return TxResult::BadRequest;
+  return transact(id, packet, 0, reply);
+}
+
+TxResult Bus::read(uint8_t id, uint8_t address, uint8_t length, Reply& reply) {
+  Bytes packet;
+  if (encode_read(id, address, length, packet) != EncodeResult::Ok) return TxResult::BadRequest;
+  if (servo(id).status_return_level < 1) return send_only(packet) == TxResult::Ok ? TxResult::Timeout : TxResult::IoError;
+  return transact(id, packet, length, reply);
+}
+
+TxResult Bus::write(uint8_t id, uint8_t address, std::span<const uint8_t> data, Reply& reply) {
+  Bytes packet;
+  if (encode_write(id, address, data, packet) != EncodeResult::Ok) return TxResult::BadRequest;
+  if (id == kBroadcastId || servo(id).status_return_level < 2) {
+    reply = Reply{};
+    return send_only(packet);
+  }
+  return transact(id, packet, 0, reply);
+}
+
+TxResult Bus::write_byte(uint8_t id, uint8_t address, uint8_t value, Reply& reply) {
+  const uint8_t data[] = {value};
+  return write(id, address, data, reply);
+}
+
+TxResult Bus::write_word(uint8_t id, uint8_t address, uint16_t value, Reply& reply) {
+  const uint8_t data[] = {lo_byte(value), hi_byte(value)};
+  return write(id, address, data, reply);
+}
+
+TxResult Bus::sync_write(uint8_t address, uint8_t length, std::span<const SyncWriteEntry> entries) {
+  Bytes packet;
+  if (encode_sync_write(address, length, entries, packet) != EncodeResult::Ok) return TxResult::BadRequest;
+  ++totals_.sync_writes;
+  return send_only(packet);
+}
+
+TxResult Bus::broadcast_write(uint8_t address, std::span<const uint8_t> data) {
+  Bytes packet;
+  if (encode_write(kBroadcastId, address, data, packet) != EncodeResult::Ok) return TxResult::BadRequest;
+  return send_only(packet);
+}
+
+}  // namespace conbe::hw
