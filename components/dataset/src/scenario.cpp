@@ -1,0 +1,84 @@
+#include "conbe/dataset/scenario.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace conbe::dataset {
+namespace {
+
+double lerp(double a, double b, double u) { return a + (b - a) * std::clamp(u, 0.0, 1.0); }
+
+}  // namespace
+
+void check(const ScenarioOptions& o) {
+  if (o.condition != 1 && o.condition != 2) throw std::invalid_argument("condition must be 1 or 2");
+  if (!(o.duration_s > 0.0)) throw std::invalid_argument("duration must be positive");
+  if (!(o.rate_hz > 0.0)) throw std::invalid_argument("rate must be positive");
+  if (o.width_px < 80 || o.height_px < 60) throw std::invalid_argument("image must be at least 80x60");
+  if (o.noise_sigma < 0.0 || o.lighting_amplitude < 0.0 || o.lighting_amplitude >= 1.0)
+    throw std::invalid_argument("noise must be >= 0 and lighting amplitude in [0, 1)");
+  if (!(o.grasp_distance_cm > 0.0 && o.near_distance_cm > 0.0 && o.start_distance_cm > o.grasp_distance_cm &&
+        o.start_distance_cm > o.near_distance_cm))
+    throw std::invalid_argument("distances must satisfy 0 < grasp, near < start");
+}
+
+SceneState scene_at(const ScenarioOptions& o, double t_s) {
+  SceneState s;
+  const double u = t_s / o.duration_s;  // phases are fractions of the duration, so short scenarios keep their shape
+  const double w = o.width_px, h = o.height_px;
+  s.head_yaw_rad = 0.5 * std::sin(2.0 * std::numbers::pi * t_s / 8.0);  // looking around: +-0.5 rad, 8 s period
+  ObjectPose& p = s.hand_object;
+  if (o.condition == 1) {
+    // search [0, 0.1): nothing in the hand camera; approach [0.1, 0.55): 50 cm -> grasp distance,
+    // drifting from the upper right to the image centre; grasped [0.55, 1]: held still at the centre.
+    if (u < 0.1) {
+      s.phase = "search";
+    } else if (u < 0.55) {
+      s.phase = "approach";
+      const double a = (u - 0.1) / 0.45;
+      p.visible = true;
+      p.distance_cm = lerp(o.start_distance_cm, o.grasp_distance_cm, a);
+      p.x_px = lerp(0.75 * w, 0.5 * w, a);
+      p.y_px = lerp(0.4 * h, 0.5 * h, a);
+    } else {
+      s.phase = "grasped";
+      p.visible = true;
+      p.distance_cm = o.grasp_distance_cm;
+      p.x_px = 0.5 * w;
+      p.y_px = 0.5 * h;
+    }
+  } else {
+    // search [0, 0.1); approach [0.1, 0.45): 50 cm -> near distance; near [0.45, 0.55): still;
+    // withdraw [0.55, 0.8): back to 50 cm, drifting left; gone [0.8, 1]: out of view.
+    if (u < 0.1) {
+      s.phase = "search";
+    } else if (u < 0.45) {
+      s.phase = "approach";
+      const double a = (u - 0.1) / 0.35;
+      p.visible = true;
+      p.distance_cm = lerp(o.start_distance_cm, o.near_distance_cm, a);
+      p.x_px = lerp(0.7 * w, 0.5 * w, a);
+      p.y_px = lerp(0.45 * h, 0.5 * h, a);
+    } else if (u < 0.55) {
+      s.phase = "near";
+      p.visible = true;
+      p.distance_cm = o.near_distance_cm;
+      p.x_px = 0.5 * w;
+      p.y_px = 0.5 * h;
+    } else if (u < 0.8) {
+      s.phase = "withdraw";
+      const double a = (u - 0.55) / 0.25;
+      p.visible = true;
+      p.distance_cm = lerp(o.near_distance_cm, o.start_distance_cm, a);
+      p.x_px = lerp(0.5 * w, 0.3 * w, a);
+      p.y_px = 0.5 * h;
+    } else {
+      s.phase = "gone";
+    }
+  }
+  return s;
+}
+
+}  // namespace conbe::dataset

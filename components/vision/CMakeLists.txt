@@ -1,0 +1,24 @@
+# Vision (thesis §4.1.1): the pure library (plus its YAML config through conbe_config, no DDS), the
+# message adapter shared by conbe-camera and conbe-replay, and the conbe-vision tool.
+add_library(conbe_vision STATIC
+  src/annotate.cpp
+  src/blob_labeler.cpp
+  src/color_segmenter.cpp
+  src/feature_extractor.cpp
+  src/features_json.cpp
+  src/feeling_distance.cpp
+  src/vision_config_yaml.cpp)
+target_include_directories(conbe_vision PUBLIC include)
+target_include_directories(conbe_vision SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(conbe_vision PUBLIC ${OpenCV_LIBS} nlohmann_json::nlohmann_json conbe_config)
+
+add_executable(conbe-vision src/vision_main.cpp)
+target_link_libraries(conbe-vision PRIVATE conbe_vision)
+
+# Frame -> conbe_msgs::msg::Features, shared by conbe-camera and conbe-replay.
+if(TARGET conbe_msgs)
+  add_library(conbe_vision_io STATIC
+    src/camera_frame_processor.cpp
+    src/features_msg.cpp)
+  target_link_libraries(conbe_vision_io PUBLIC conbe_vision conbe_msgs)
+endif()

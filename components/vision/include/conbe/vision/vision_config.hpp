@@ -1,0 +1,29 @@
+#pragma once
+// Everything the vision library needs to know, as a plain struct. Defaults reproduce the thesis
+// (80x60 image, Table 4.1 thresholds, (4-8, 4-9) calibration at 80x60). The YAML form is read by
+// conbe_vision_io (vision_config_yaml.hpp); bringup/config/vision.yaml documents every key.
+
+#include "conbe/vision/color_class.hpp"
+#include "conbe/vision/feeling_distance.hpp"
+#include "conbe/vision/hsv_threshold.hpp"
+
+#include <array>
+
+namespace conbe::vision {
+
+struct VisionConfig {
+  int width_px = 80;   // processed image: every frame is resized to this first (INTER_CUBIC), §4.1.1.1
+  int height_px = 60;
+  std::array<HsvThreshold, kColorClassCount> thresholds{{
+      {0.0, 10.0, 59.0, 20.0},     // red,   Table 4.1
+      {10.0, 30.0, 10.0, 20.0},    // flesh, Table 4.1
+      {70.0, 160.0, 18.0, 20.0},   // green, Table 4.1
+      {160.0, 240.0, 39.0, 39.0},  // blue,  Table 4.1
+  }};
+  int min_blob_area_px = 4;          // labelled components smaller than this are noise (px at width x height)
+  int max_blobs = 8;                 // blobs reported per class, largest first (Features.idl bound)
+  double moved_threshold_px = 1.0;   // largest blob's centroid change that counts as "moved" (px at width x height)
+  FeelingDistanceCalibration feeling_distance;
+};
+
+}  // namespace conbe::vision

@@ -1,0 +1,61 @@
+#include "conbe/vision/feature_extractor.hpp"
+
+#include <opencv2/imgproc.hpp>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace conbe::vision {
+
+FeatureExtractor::FeatureExtractor(VisionConfig config) : config_(config), segmenter_(config_.thresholds) {
+  if (config_.width_px <= 0 || config_.height_px <= 0)
+    throw std::invalid_argument("vision: width_px and height_px must be positive");
+}
+
+void FeatureExtractor::reset() {
+  for (auto& c : previous_centroid_px_) c.reset();
+}
+
+FrameFeatures FeatureExtractor::process(const cv::Mat& bgr) {
+  if (bgr.empty()) throw std::invalid_argument("vision: empty image");
+  if (bgr.type() != CV_8UC3) throw std::invalid_argument("vision: expected an 8-bit BGR image (CV_8UC3)");
+
+  // §4.1.1.1: reduce the size first (cvResize, bicubic), then HSV.
+  if (bgr.cols == config_.width_px && bgr.rows == config_.height_px) {
+    bgr.copyTo(small_);
+  } else {
+    cv::resize(bgr, small_, cv::Size(config_.width_px, config_.height_px), 0.0, 0.0, cv::INTER_CUBIC);
+  }
+  cv::cvtColor(small_, hsv_, cv::COLOR_BGR2HSV);
+  segmenter_.segment(hsv_, labels_);
+
+  FrameFeatures out;
+  out.width_px = config_.width_px;
+  out.height_px = config_.height_px;
+  const double total_px = static_cast<double>(config_.width_px) * config_.height_px;
+  for (ColorClass c : kAllColorClasses) {
+    ClassFeatures& f = out.of(c);
+    cv::compare(labels_, cv::Scalar(static_cast<double>(index(c))), mask_, cv::CMP_EQ);
+    f.pixel_count = cv::countNonZero(mask_);
+    f.ratio = f.pixel_count / total_px;
+    if (f.pixel_count > 0) f.blobs = labeler_.label(mask_, config_.min_blob_area_px, config_.max_blobs);
+    f.present = !f.blobs.empty();
+    auto& previous = previous_centroid_px_[index(c)];
+    if (f.present) {
+      const Blob& largest = f.blobs.front();
+      // eqs. 4-8, 4-9, on the largest blob scaled to the calibration resolution.
+      f.feeling_distance_cm = feeling_distance_cm(
+          area_at_calibration_px(largest.area_px, config_.width_px, config_.height_px, config_.feeling_distance),
+          config_.feeling_distance);
+      const cv::Point2d centroid(largest.centroid_x_px, largest.centroid_y_px);
+      f.moved = previous.has_value() && std::hypot(centroid.x - previous->x, centroid.y - previous->y) >
+                                            config_.moved_threshold_px;
+      previous = centroid;
+    } else {
+      previous.reset();
+    }
+  }
+  return out;
+}
+
+}  // namespace conbe::vision

@@ -1,0 +1,85 @@
+// conbe-vision IMAGE...: runs the vision library (§4.1.1) on image files and prints one JSON line per
+// image; --annotate DIR also writes each image with its blobs drawn, to calibrate the thresholds of
+// Table 4.1 on one's own pictures. Images are taken as consecutive frames of one camera ("moved"
+// compares each with the previous one).
+
+#include "conbe/runtime/config.hpp"
+#include "conbe/vision/annotate.hpp"
+#include "conbe/vision/feature_extractor.hpp"
+#include "conbe/vision/features_json.hpp"
+#include "conbe/vision/vision_config_yaml.hpp"
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: conbe-vision [--config vision.yaml] [--annotate DIR] IMAGE...\n"
+    "  Prints one JSON line per image: the features of thesis 4.1.1 (80x60, Table 4.1 classes).\n"
+    "  --config FILE   the vision: block of bringup/config/vision.yaml (default: thesis values)\n"
+    "  --annotate DIR  writes DIR/<image name>.png with bounding boxes, circles and centroids\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string config_path;
+  std::string annotate_dir;
+  std::vector<std::string> images;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--help" || arg == "-h") {
+      std::cout << kUsage;
+      return 0;
+    }
+    if ((arg == "--config" || arg == "--annotate") && i + 1 < argc) {
+      (arg == "--config" ? config_path : annotate_dir) = argv[++i];
+    } else if (arg.rfind("--", 0) == 0) {
+      std::cerr << "conbe-vision: unknown option '" << arg << "'\n" << kUsage;
+      return 2;
+    } else {
+      images.push_back(arg);
+    }
+  }
+  if (images.empty()) {
+    std::cerr << kUsage;
+    return 2;
+  }
+  conbe::vision::VisionConfig config;
+  try {
+    config = conbe::vision::load_vision_config_file(config_path);
+  } catch (const std::exception& e) {
+    std::cerr << "conbe-vision: " << e.what() << "\n";
+    return 2;
+  }
+  if (!annotate_dir.empty()) std::filesystem::create_directories(annotate_dir);
+
+  conbe::vision::FeatureExtractor extractor(config);
+  int failures = 0;
+  for (const std::string& path : images) {
+    const cv::Mat image = cv::imread(path, cv::IMREAD_COLOR);
+    if (image.empty()) {
+      std::cerr << "conbe-vision: cannot read image '" << path << "'\n";
+      ++failures;
+      extractor.reset();
+      continue;
+    }
+    const auto features = extractor.process(image);
+    auto json = conbe::vision::to_json(features);
+    json["image"] = path;
+    std::cout << json.dump() << "\n";
+    if (!annotate_dir.empty()) {
+      const auto out = std::filesystem::path(annotate_dir) / (std::filesystem::path(path).stem().string() + ".png");
+      if (!cv::imwrite(out.string(), conbe::vision::annotate(image, features, extractor.labels()))) {
+        std::cerr << "conbe-vision: cannot write '" << out.string() << "'\n";
+        ++failures;
+      }
+    }
+  }
+  std::cout.flush();
+  return failures == 0 ? 0 : 1;
+}
