@@ -1,0 +1,25 @@
+# Cognition (thesis §4.2): the classes of Table 4.2, the Appendix A patterns, the SOM input of
+# Table 4.3, the factors (4-27, 4-28); the process conbe-cognition and the tool conbe-som.
+
+# Header-only: the emotion and behavior enums, for expression and motion without the SOM.
+add_library(conbe_classes INTERFACE)
+target_include_directories(conbe_classes INTERFACE include)
+
+add_library(conbe_cognition STATIC
+  src/patterns.cpp
+  src/normalisation.cpp
+  src/som_input.cpp
+  src/factors.cpp
+  src/cognition.cpp)
+target_include_directories(conbe_cognition PUBLIC include)
+target_link_libraries(conbe_cognition PUBLIC conbe_classes conbe_som Eigen3::Eigen)
+# Where the shipped Appendix A pattern files are (the processes' defaults).
+target_compile_definitions(conbe_cognition PUBLIC CONBE_COGNITION_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+# The component process and the training/pictures tool.
+add_library(conbe_cognition_params STATIC src/cognition_params.cpp)
+target_include_directories(conbe_cognition_params PUBLIC src)
+target_link_libraries(conbe_cognition_params PUBLIC conbe_cognition conbe_runtime)
+
+add_executable(conbe-cognition src/main.cpp)
+target_link_libraries(conbe-cognition PRIVATE conbe_cognition_params)

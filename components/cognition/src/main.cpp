@@ -1,0 +1,113 @@
+// conbe-cognition: the cognitive process of thesis §4.2 as a component.
+//
+// Joins `motivation` and `features/hand` of the same hand-camera frame exactly (on FrameRef.seq:
+// dopamine and motivation are computed per hand-camera frame and carry its FrameRef unchanged),
+// builds the 7 inputs of Table 4.3, evaluates both maps and publishes `factors` (4-27, 4-28).
+// The maps are trained at start-up from the configured patterns and seed, or loaded from files.
+
+#include "cognition_params.hpp"
+#include "conbe/cognition/cognition.hpp"
+#include "conbe/cognition/frame_join.hpp"
+#include "conbe/cognition/som_input.hpp"
+#include "conbe/runtime/node.hpp"
+#include "conbe/som/quality.hpp"
+
+#include <Factors.h>
+#include <Features.h>
+#include <Motivation.h>
+
+#include <memory>
+
+namespace {
+
+using conbe::cognition::Cognition;
+using conbe::cognition::FrameJoin;
+using conbe::cognition::RawInput;
+
+RawInput raw_input(const conbe_msgs::msg::Motivation& m, const conbe_msgs::msg::Features& f) {
+  RawInput r;
+  r.motivation_positive = m.value_positive();
+  r.motivation = m.value();
+  r.slope_positive = m.slope_positive();
+  r.motivation_slope_per_s = m.slope();
+  r.green_ratio = f.green().ratio();
+  r.blue_ratio = f.blue().ratio();
+  r.flesh_ratio = f.flesh().ratio();
+  return r;
+}
+
+conbe_msgs::msg::MapCell cell(const conbe::som::Grid& grid, std::size_t node) {
+  conbe_msgs::msg::MapCell c;
+  c.row(static_cast<uint32_t>(grid.row(node)));
+  c.col(static_cast<uint32_t>(grid.col(node)));
+  return c;
+}
+
+struct State {
+  State(Cognition c, conbe::cognition::InputRanges r, std::size_t max_pending)
+      : cognition(std::move(c)), ranges(r), join(max_pending) {}
+  Cognition cognition;
+  conbe::cognition::InputRanges ranges;
+  FrameJoin<conbe_msgs::msg::Motivation, conbe_msgs::msg::Features> join;
+  std::size_t published = 0;
+  std::size_t rejected = 0;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  conbe::rt::Parameters params;
+  conbe::cognition::declare_cognition_parameters(params);
+  return conbe::rt::run_component("cognition", params, argc, argv, [](conbe::rt::Node& node) {
+    const auto& p = node.params();
+    const auto settings = conbe::cognition::read_cognition_settings(p);
+    auto state = std::make_shared<State>(conbe::cognition::make_cognition(settings), settings.ranges,
+                                         static_cast<std::size_t>(p.get_int("max_pending_frames")));
+    {
+      const auto& b = state->cognition.behavior_map();
+      const auto& e = state->cognition.emotion_map();
+      node.log().info(settings.behavior_map_file.empty() ? "trained" : "loaded", " behavior map ", b.som.grid().rows(),
+                      "x", b.som.grid().cols(), " and emotion map ", e.som.grid().rows(), "x", e.som.grid().cols(),
+                      settings.behavior_map_file.empty() ? " (seed " + std::to_string(settings.map.seed) + ")" : "");
+    }
+    auto pub = node.publisher<conbe_msgs::msg::Factors>(p.get_string("factors_topic"), conbe::rt::Qos::Pipeline);
+
+    auto on_pair = [state, pub, &node](const conbe_msgs::msg::Motivation& m, const conbe_msgs::msg::Features& f) {
+      Eigen::VectorXd x;
+      conbe::cognition::FactorResult r;
+      try {
+        x = conbe::cognition::som_input(raw_input(m, f), state->ranges);  // Table 4.3, eq. 4-26
+        r = state->cognition.evaluate(x);                                  // eqs. 4-27, 4-28
+      } catch (const std::invalid_argument& e) {
+        ++state->rejected;
+        node.log().warn("frame ", f.frame().seq(), " rejected: ", e.what());
+        node.set_status(conbe::rt::Health::Warn, std::string("rejected an input: ") + e.what());
+        node.set_value("rejected", static_cast<double>(state->rejected));
+        return;
+      }
+      conbe_msgs::msg::Factors out;
+      out.frame(f.frame());
+      for (std::size_t j = 0; j < r.affective.size(); ++j) out.affective()[j] = r.affective[j];
+      for (std::size_t k = 0; k < r.behavioral.size(); ++k) out.behavioral()[k] = r.behavioral[k];
+      out.behavior_bmu(cell(state->cognition.behavior_map().som.grid(), r.behavior_bmu));
+      out.emotion_bmu(cell(state->cognition.emotion_map().som.grid(), r.emotion_bmu));
+      for (Eigen::Index k = 0; k < x.size(); ++k) out.som_input()[static_cast<std::size_t>(k)] = x[k];
+      pub.publish(out);
+      ++state->published;
+      node.set_value("published", static_cast<double>(state->published));
+      node.set_value("dropped_unjoined", static_cast<double>(state->join.dropped()));
+    };
+
+    node.subscribe<conbe_msgs::msg::Motivation>(
+        p.get_string("motivation_topic"), conbe::rt::Qos::Pipeline, [state, on_pair](const conbe_msgs::msg::Motivation& m) {
+          if (auto pair = state->join.add_first(m.frame().seq(), m)) on_pair(pair->first, pair->second);
+        });
+    node.subscribe<conbe_msgs::msg::Features>(
+        p.get_string("features_topic"), conbe::rt::Qos::Pipeline, [state, on_pair](const conbe_msgs::msg::Features& f) {
+          if (auto pair = state->join.add_second(f.frame().seq(), f)) on_pair(pair->first, pair->second);
+        });
+    node.set_status(conbe::rt::Health::Ok, "running");
+    node.log().info("joining ", p.get_string("motivation_topic"), " and ", p.get_string("features_topic"), " -> ",
+                    p.get_string("factors_topic"));
+  });
+}
