@@ -26,6 +26,10 @@ find_program(FASTDDSGEN fastddsgen REQUIRED)
 
 include(cmake/conbe.cmake)
 
+# For working on one area while others are mid-change: -DCONBE_ONLY="runtime;monitor" configures only
+# those component/test folders (and always the runtime). Empty: everything.
+set(CONBE_ONLY "" CACHE STRING "Only these component and test folders (empty: all)")
+
 # Warnings apply to our code only (third-party headers are SYSTEM includes).
 add_compile_options(-Wall -Wextra -Werror)
 
@@ -38,12 +42,18 @@ add_subdirectory(components/runtime)
 file(GLOB conbe_component_dirs LIST_DIRECTORIES true ${CMAKE_SOURCE_DIR}/components/*)
 list(SORT conbe_component_dirs)
 foreach(dir ${conbe_component_dirs})
-  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt AND NOT dir MATCHES "/runtime$")
+  get_filename_component(dir_name ${dir} NAME)
+  conbe_wanted(${dir_name} wanted)
+  if(wanted AND IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt AND NOT dir MATCHES "/runtime$")
     add_subdirectory(${dir})
   endif()
 endforeach()
 foreach(dir hw_dynamixel bringup tests)
-  if(EXISTS ${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt)
+  conbe_wanted(${dir} wanted)
+  if(dir STREQUAL "tests" OR dir STREQUAL "bringup")
+    set(wanted TRUE)
+  endif()
+  if(wanted AND EXISTS ${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
 endforeach()

@@ -15,3 +15,17 @@ function(conbe_add_gtest name)
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST
     PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT 300)
 endfunction()
+
+# conbe_wanted(NAME OUT): whether folder NAME is part of this configuration (see CONBE_ONLY).
+function(conbe_wanted name out)
+  if(CONBE_ONLY STREQUAL "" OR name STREQUAL "runtime" OR name STREQUAL "support")
+    set(${out} TRUE PARENT_SCOPE)
+  else()
+    list(FIND CONBE_ONLY ${name} index)
+    if(index EQUAL -1)
+      set(${out} FALSE PARENT_SCOPE)
+    else()
+      set(${out} TRUE PARENT_SCOPE)
+    endif()
+  endif()
+endfunction()

@@ -189,20 +189,25 @@ class DiscoveryListener : public dds::DomainParticipantListener {
   }
   void on_subscriber_discovery(dds::DomainParticipant*, eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override {
     using Status = eprosima::fastrtps::rtps::ReaderDiscoveryInfo;
+    const auto& q = info.info.m_qos;
     record(info.status == Status::REMOVED_READER, false, info.info.guid(), info.info.topicName().to_string(),
-           info.info.typeName().to_string());
+           info.info.typeName().to_string(), q.m_reliability.kind == dds::RELIABLE_RELIABILITY_QOS,
+           q.m_durability.kind == dds::TRANSIENT_LOCAL_DURABILITY_QOS);
   }
   void on_publisher_discovery(dds::DomainParticipant*, eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override {
     using Status = eprosima::fastrtps::rtps::WriterDiscoveryInfo;
+    const auto& q = info.info.m_qos;
     record(info.status == Status::REMOVED_WRITER, true, info.info.guid(), info.info.topicName().to_string(),
-           info.info.typeName().to_string());
+           info.info.typeName().to_string(), q.m_reliability.kind == dds::RELIABLE_RELIABILITY_QOS,
+           q.m_durability.kind == dds::TRANSIENT_LOCAL_DURABILITY_QOS);
   }
 
   void add_local(const eprosima::fastrtps::rtps::GUID_t& guid, bool is_publisher, const std::string& topic,
-                 const std::string& type, const ParticipantRecord& self) {
+                 const std::string& type, Qos qos, const ParticipantRecord& self) {
     std::lock_guard lock(mutex_);
     participants_[guid_prefix(guid)] = self;
-    endpoints_[to_string(guid)] = {topic, type, is_publisher, "", "", 0, to_string(guid)};
+    endpoints_[to_string(guid)] = {topic, type, is_publisher, "", "", 0, to_string(guid), qos != Qos::Sensor,
+                                   qos == Qos::State};
     cv_.notify_all();
   }
 
@@ -243,12 +248,12 @@ class DiscoveryListener : public dds::DomainParticipantListener {
     return out.str();
   }
   void record(bool removed, bool is_publisher, const eprosima::fastrtps::rtps::GUID_t& guid, const std::string& topic,
-              const std::string& type) {
+              const std::string& type, bool reliable, bool transient_local) {
     std::lock_guard lock(mutex_);
     if (removed) {
       endpoints_.erase(to_string(guid));
     } else {
-      endpoints_[to_string(guid)] = {topic, type, is_publisher, "", "", 0, to_string(guid)};
+      endpoints_[to_string(guid)] = {topic, type, is_publisher, "", "", 0, to_string(guid), reliable, transient_local};
     }
     cv_.notify_all();
   }
@@ -356,7 +361,7 @@ class NodeImpl {
   std::shared_ptr<WriterImpl> make_writer(const std::string& topic, Qos qos, const TypeInfo& type) {
     const std::string dds_name = Node::dds_topic_name(topic);
     dds::DataWriter* w = dds_->create_writer(dds_name, qos, type);
-    discovery_.add_local(w->guid(), true, dds_name, type.name, self_);
+    discovery_.add_local(w->guid(), true, dds_name, type.name, qos, self_);
     auto writer = std::make_shared<WriterImpl>(w, dds_name);
     std::lock_guard lock(mutex_);
     writers_.push_back(writer);
@@ -373,7 +378,7 @@ class NodeImpl {
     readers_.push_back(std::move(entry));
     ReaderEntry& e = *readers_.back();
     e.reader = dds_->create_reader(dds_name, qos, type, e.listener.get());
-    discovery_.add_local(e.reader->guid(), false, dds_name, type.name, self_);
+    discovery_.add_local(e.reader->guid(), false, dds_name, type.name, qos, self_);
     // Samples may have arrived between creation and now.
     executor_.notify_ready(source);
   }

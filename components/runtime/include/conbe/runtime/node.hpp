@@ -63,6 +63,8 @@ struct EndpointInfo {
   std::string host;
   long pid = 0;
   std::string guid;
+  bool reliable = true;
+  bool transient_local = false;
 };
 
 struct NodeOptions {

@@ -1,0 +1,62 @@
+#pragma once
+// A launch file: which components to start, in which order, with which parameters and policies.
+//
+//   stop_timeout_s: 5              # per component, then SIGKILL
+//   components:
+//     - name: dxl_sim
+//       executable: conbe-dxl-sim   # found next to conbe-launch, else on PATH
+//       params: config/dxl_sim.yaml # relative to the launch file; passed as --params
+//       args: [--link, "${run_dir}/dxl"]
+//       overrides: ["port:=${run_dir}/dxl"]
+//       restart: never              # never | on-failure | always
+//       max_restarts: 5             # then it has failed for good
+//       backoff_s: 0.5              # first delay before a restart, doubled each time (max 8 s)
+//       wait_for_file: "${run_dir}/dxl"  # start the next component only once this exists
+//       ready_timeout_s: 10
+//       on_exit: continue           # continue | shutdown (a clean exit ends the whole launch)
+//
+// ${run_dir} is a private folder the launcher makes for this run (also $CONBE_RUN_DIR in the
+// children's environment); ${config_dir} is the launch file's folder.
+
+#include "conbe/runtime/config.hpp"
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace conbe::launch {
+
+enum class RestartPolicy { Never, OnFailure, Always };
+enum class OnExit { Continue, Shutdown };
+
+struct ComponentSpec {
+  std::string name;
+  std::string executable;        // as written
+  std::string params_file;       // resolved, may be empty
+  std::vector<std::string> args;
+  std::vector<std::string> overrides;  // name:=value
+  RestartPolicy restart = RestartPolicy::Never;
+  int max_restarts = 5;
+  double backoff_s = 0.5;
+  std::string wait_for_file;
+  double ready_timeout_s = 10.0;
+  OnExit on_exit = OnExit::Continue;
+  std::map<std::string, std::string> env;
+};
+
+struct LaunchFile {
+  std::string path;
+  double stop_timeout_s = 5.0;
+  std::vector<ComponentSpec> components;
+};
+
+/// Parses and checks a launch file; ${run_dir} and ${config_dir} are substituted. Throws
+/// rt::ConfigError naming file, line and key.
+[[nodiscard]] LaunchFile load_launch_file(const std::string& path, const std::string& run_dir);
+
+/// Applies command-line overrides: "comp.key:=value" goes to that component; "key:=value" to every
+/// component whose parameter file has that top-level key. Throws rt::ConfigError when no component
+/// takes it.
+void apply_overrides(LaunchFile& launch, const std::vector<std::string>& overrides);
+
+}  // namespace conbe::launch

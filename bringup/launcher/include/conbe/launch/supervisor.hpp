@@ -1,0 +1,32 @@
+#pragma once
+// Runs the components of a launch file as child processes: ordered start, output prefixed with each
+// component's name, restarts by policy with backoff, reverse-order shutdown (SIGTERM, then SIGKILL
+// after the stop timeout), zombie shared memory cleaned after crashes. Children die with the
+// launcher even when it is SIGKILLed (PR_SET_PDEATHSIG: they get SIGTERM and shut down in order).
+
+#include "conbe/launch/launch_file.hpp"
+#include "conbe/runtime/log.hpp"
+
+#include <string>
+
+namespace conbe::launch {
+
+class Supervisor {
+ public:
+  Supervisor(LaunchFile launch, std::string bin_dir, std::string run_dir);
+  /// Runs until every component has ended or SIGINT/SIGTERM. Returns 0, or 1 when a component
+  /// failed for good (could not start, or crashed more often than its policy allows).
+  int run();
+
+ private:
+  LaunchFile launch_;
+  std::string bin_dir_;
+  std::string run_dir_;
+  rt::Logger log_;
+};
+
+/// Finds an executable: an absolute path as is, else next to conbe-launch (bin_dir), else on PATH.
+/// Returns "" when there is none.
+[[nodiscard]] std::string find_executable(const std::string& name, const std::string& bin_dir);
+
+}  // namespace conbe::launch

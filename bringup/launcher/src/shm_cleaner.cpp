@@ -1,0 +1,56 @@
+#include "conbe/launch/shm_cleaner.hpp"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <regex>
+
+namespace conbe::launch {
+namespace {
+
+/// Whether some live process holds a lock on the file.
+bool is_locked(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDWR | O_APPEND | O_CLOEXEC);
+  if (fd < 0) return true;  // cannot tell: leave it alone
+  const bool locked = ::flock(fd, LOCK_EX | LOCK_NB) != 0;
+  ::close(fd);
+  return locked;
+}
+
+void remove(const std::filesystem::path& file, ShmCleanResult& result) {
+  std::error_code ec;
+  if (std::filesystem::remove(file, ec)) result.removed.push_back(file.filename().string());
+}
+
+}  // namespace
+
+ShmCleanResult clean_zombie_shm(const std::string& shm_dir) {
+  ShmCleanResult result;
+  // Segments: fastrtps_<16 hex>_el (the lock) beside fastrtps_<16 hex> (the segment).
+  static const std::regex segment_lock("^fastrtps_[0-9a-z]{16}_el$");
+  // Ports: fastrtps_port<N>_el or _sl, beside fastrtps_port<N> and sem.fastrtps_port<N>_mutex.
+  static const std::regex port_lock("^fastrtps_port[0-9]{1,5}_(el|sl)$");
+  std::error_code ec;
+  std::vector<std::filesystem::path> entries;
+  for (const auto& e : std::filesystem::directory_iterator(shm_dir, ec)) entries.push_back(e.path());
+  for (const auto& path : entries) {
+    const std::string name = path.filename().string();
+    const bool segment = std::regex_match(name, segment_lock);
+    const bool port = std::regex_match(name, port_lock);
+    if ((!segment && !port) || !std::filesystem::exists(path) || is_locked(path.string())) continue;
+    const std::string base = name.substr(0, name.size() - 3);
+    remove(path, result);
+    remove(path.parent_path() / base, result);
+    if (port) {
+      remove(path.parent_path() / ("sem." + base + "_mutex"), result);
+      ++result.zombie_ports;
+    } else {
+      ++result.zombie_segments;
+    }
+  }
+  return result;
+}
+
+}  // namespace conbe::launch

@@ -1,0 +1,159 @@
+// conbe-monitor: a strictly read-only view of the robot's DDS graph, from any host of the domain.
+//   conbe-monitor list [--wait S]            topics, types, publishers and subscribers (host, process)
+//   conbe-monitor echo TOPIC [--json] [--count N]
+//   conbe-monitor hz TOPIC [--window N] [--count N]
+// TOPIC is a ROS name (/conbe/emotion), a conbe-relative name (emotion) or a DDS name (rt/conbe/emotion).
+#include "conbe/monitor/period_stats.hpp"
+#include "conbe/runtime/node.hpp"
+#include "conbe/runtime/time.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <thread>
+
+namespace {
+
+using conbe::rt::EndpointInfo;
+using conbe::rt::Node;
+
+std::string dds_name(const std::string& topic) {
+  if (topic.rfind("rt/", 0) == 0) return topic;
+  return Node::dds_topic_name(topic);
+}
+
+std::string ros_name(const std::string& dds) { return dds.rfind("rt/", 0) == 0 ? dds.substr(2) : dds; }
+
+struct Options {
+  std::string command;
+  std::string topic;
+  bool json = false;
+  long count = 0;  // 0: until stopped
+  double wait_s = 2.0;
+  long window = 100;
+};
+
+Options parse(const std::vector<std::string>& args) {
+  Options o;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= args.size()) throw std::invalid_argument(a + " needs a value");
+      return args[++i];
+    };
+    if (a == "--json") o.json = true;
+    else if (a == "--count") o.count = std::stol(next());
+    else if (a == "--wait") o.wait_s = std::stod(next());
+    else if (a == "--window") o.window = std::stol(next());
+    else if (o.command.empty()) o.command = a;
+    else if (o.topic.empty()) o.topic = a;
+    else throw std::invalid_argument("unexpected argument '" + a + "'");
+  }
+  if (o.command != "list" && o.command != "echo" && o.command != "hz")
+    throw std::invalid_argument("usage: conbe-monitor list | echo TOPIC [--json] [--count N] | hz TOPIC [--window N]");
+  if (o.command != "list" && o.topic.empty()) throw std::invalid_argument(o.command + " needs a TOPIC");
+  return o;
+}
+
+std::string endpoint_line(const EndpointInfo& e) {
+  std::ostringstream out;
+  out << (e.participant.empty() ? "?" : e.participant) << " @ " << (e.host.empty() ? "?" : e.host) << " pid "
+      << e.pid;
+  return out.str();
+}
+
+void print_list(const std::vector<EndpointInfo>& endpoints, const std::string& self) {
+  std::map<std::string, std::vector<EndpointInfo>> by_topic;
+  for (const auto& e : endpoints)
+    if (e.participant != self) by_topic[e.topic].push_back(e);
+  for (const auto& [topic, list] : by_topic) {
+    std::set<std::string> types;
+    for (const auto& e : list) types.insert(e.type_name);
+    std::cout << ros_name(topic) << "  [";
+    bool first = true;
+    for (const auto& t : types) std::cout << (first ? "" : ", ") << t, first = false;
+    std::cout << "]\n";
+    for (const auto& e : list)
+      if (e.is_publisher) std::cout << "    publisher   " << endpoint_line(e) << "\n";
+    for (const auto& e : list)
+      if (!e.is_publisher) std::cout << "    subscriber  " << endpoint_line(e) << "\n";
+  }
+  std::cout.flush();
+}
+
+/// Waits until a remote publisher of `topic` is known and returns it.
+std::optional<EndpointInfo> find_publisher(Node& node, const std::string& topic, double wait_s) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(wait_s);
+  while (node.ok()) {
+    for (const auto& e : node.endpoints())
+      if (e.topic == topic && e.is_publisher && e.participant != node.name()) return e;
+    if (std::chrono::steady_clock::now() > deadline) return std::nullopt;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return std::nullopt;
+}
+
+/// The reader QoS that matches the writer: reliable or best-effort, latched or not.
+conbe::rt::Qos reader_qos(const EndpointInfo& writer) {
+  if (!writer.reliable) return conbe::rt::Qos::Sensor;
+  if (writer.transient_local) return conbe::rt::Qos::State;
+  return conbe::rt::Qos::Pipeline;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  conbe::rt::Parameters params;
+  conbe::rt::NodeOptions options;
+  options.heartbeat = false;
+  options.observer = true;
+  return conbe::rt::run_component(
+      "monitor", params, argc, argv,
+      [](Node& node) {
+        const Options o = parse(node.positional_args());
+        if (o.command == "list") {
+          std::this_thread::sleep_for(std::chrono::duration<double>(o.wait_s));
+          print_list(node.endpoints(), node.name());
+          node.shutdown(0);
+          return;
+        }
+        const std::string topic = dds_name(o.topic);
+        // Default: wait for the publisher as long as the user lets us; --wait bounds it for scripts.
+        const auto writer = find_publisher(node, topic, o.wait_s > 2.0 ? o.wait_s : 1e9);
+        if (!writer) {
+          if (node.ok()) throw std::runtime_error("no publisher of " + ros_name(topic) + " found");
+          return;
+        }
+        auto received = std::make_shared<long>(0);
+        if (o.command == "echo") {
+          node.subscribe_json(topic, writer->type_name, reader_qos(*writer),
+                              [&node, o, received](const std::string& json) {
+                                if (o.json) std::cout << json << "\n";
+                                else std::cout << nlohmann::json::parse(json).dump(2) << "\n---\n";
+                                std::cout.flush();
+                                if (o.count > 0 && ++*received >= o.count) node.shutdown(0);
+                              });
+        } else {
+          auto stats = std::make_shared<conbe::monitor::PeriodStats>(static_cast<size_t>(o.window));
+          node.subscribe_json(topic, writer->type_name, reader_qos(*writer), [stats, received](const std::string&) {
+            stats->add(conbe::rt::wall_clock_ns());
+            ++*received;
+          });
+          node.every(std::chrono::seconds(1), [&node, stats, received, o] {
+            const auto s = stats->summary();
+            std::cout << std::fixed << std::setprecision(3) << "average rate: " << s.rate_hz << " Hz\n"
+                      << std::setprecision(6) << "    min: " << s.min_s << "s max: " << s.max_s
+                      << "s std dev: " << s.stddev_s << "s window: " << s.samples << "\n";
+            std::cout.flush();
+            if (o.count > 0 && *received >= o.count) node.shutdown(0);
+          });
+        }
+      },
+      options);
+}

@@ -1,0 +1,11 @@
+# Unit tests of the expression libraries (emotion, behavior, report).
+conbe_add_gtest(expression_unit_tests
+  SOURCES stochastic_property_test.cpp weather_example_test.cpp sampling_test.cpp emotion_model_test.cpp
+          behavior_model_test.cpp
+  LIBS conbe_behavior conbe_emotion
+  LABELS unit)
+
+conbe_add_gtest(expression_config_tests
+  SOURCES config_test.cpp experiment_one_test.cpp
+  LIBS conbe_behavior_config conbe_emotion_config
+  LABELS unit)

@@ -1,0 +1,102 @@
+// The behavior model (4-32..4-34) and the exact frame join.
+#include "conbe/behavior/behavior_model.hpp"
+#include "conbe/behavior/behavior_transition.hpp"
+#include "conbe/behavior/frame_join.hpp"
+#include "conbe/emotion/stochastic.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+namespace {
+
+using namespace conbe::behavior;
+using conbe::emotion::EmotionClass;
+
+constexpr std::size_t LAG = index(BehaviorClass::LookAroundGreen), CAG = index(BehaviorClass::CatchGreen),
+                      AVB = index(BehaviorClass::AvoidBlue);
+
+BehaviorMatrix uniform_q() {
+  BehaviorMatrix q{};
+  q.column_major.fill(1.0 / 9.0);
+  return q;
+}
+
+TEST(BehaviorTransition, NeutralColumnFollowsEquation434) {
+  const auto q = uniform_q();
+  const BehaviorVector b{0.9, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8};
+  const EmotionVector e{0.3, 0.0, 0.0, 0.0, 0.0, 0.0};
+  const auto c = behavior_transition_matrix(q, b, e);
+  // c_{X/N} = q' + (b_X - e_Neutral) q', then the column normalised
+  double sum = 0.0;
+  for (std::size_t x = 0; x < kBehaviorCount; ++x) sum += (1.0 + b[x] - 0.3) / 9.0;
+  EXPECT_NEAR(c(LAG, 0), (1.0 + 0.9 - 0.3) / 9.0 / sum, 1e-15);
+  EXPECT_NEAR(c(1, 0), (1.0 + 0.1 - 0.3) / 9.0 / sum, 1e-15);
+  EXPECT_TRUE(conbe::emotion::is_column_stochastic(c));
+}
+
+TEST(BehaviorModel, SelectsFromTheEmotionsColumn) {
+  BehaviorModelConfig config;
+  config.q_prime = uniform_q();
+  for (std::size_t x = 0; x < kBehaviorCount; ++x) config.q_prime(x, index(EmotionClass::Happiness)) = x == CAG ? 0.6 : 0.05;
+  BehaviorModel model(config);
+  const BehaviorVector b{0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5};
+  const EmotionVector e{0.5, 0.5, 0.5, 0.5, 0.5, 0.5};
+  const auto step = model.step({0, 0, 1, 0, 0, 0}, b, e);  // Behavior = C Emotion (4-32)
+  EXPECT_EQ(step.selected, BehaviorClass::CatchGreen);
+  EXPECT_NEAR(step.probabilities[CAG], 0.6, 1e-12);
+}
+
+TEST(BehaviorModel, DirectModeSelectsTheLargestBehavioralFactor) {
+  BehaviorModelConfig config;
+  config.q_prime = uniform_q();
+  config.mode = conbe::emotion::ExpressionMode::Direct;
+  BehaviorModel model(config);
+  const BehaviorVector b{0.1, 0.2, 0.3, 0.1, 0.1, 0.1, 0.2, 0.95, 0.1};
+  const auto step = model.step({1, 0, 0, 0, 0, 0}, b, {0.9, 0, 0, 0, 0, 0});
+  EXPECT_EQ(step.selected, BehaviorClass::AvoidBlue);
+  EXPECT_TRUE(conbe::emotion::is_probability_vector(step.probabilities));
+  EXPECT_NEAR(step.probabilities[AVB], 0.95 / 2.15, 1e-12);
+}
+
+TEST(BehaviorModel, RejectsANonStochasticQPrime) {
+  BehaviorModelConfig config;
+  config.q_prime = uniform_q();
+  config.q_prime(0, 0) = 0.5;
+  EXPECT_THROW(BehaviorModel{config}, std::invalid_argument);
+}
+
+TEST(FrameJoin, PairsOnExactSeqInEitherOrder) {
+  FrameJoin<std::string, int> join;
+  EXPECT_FALSE(join.push_left(1, "e1"));
+  const auto p1 = join.push_right(1, 10);
+  ASSERT_TRUE(p1);
+  EXPECT_EQ(p1->first, "e1");
+  EXPECT_EQ(p1->second, 10);
+  EXPECT_FALSE(join.push_right(2, 20));
+  const auto p2 = join.push_left(2, "e2");
+  ASSERT_TRUE(p2);
+  EXPECT_EQ(p2->second, 20);
+  EXPECT_EQ(join.pending_left() + join.pending_right(), 0u);
+}
+
+TEST(FrameJoin, DropsOlderUnmatchedOnAMatch) {
+  FrameJoin<int, int> join;
+  EXPECT_FALSE(join.push_left(3, 3));
+  EXPECT_FALSE(join.push_right(4, 4));  // partner of 3 lost, 4's emotion not yet here
+  EXPECT_FALSE(join.push_left(5, 5));
+  EXPECT_FALSE(join.push_right(5, 5) == std::nullopt);
+  EXPECT_EQ(join.pending_left(), 0u);
+  EXPECT_EQ(join.pending_right(), 0u);
+  EXPECT_EQ(join.dropped(), 2u);
+}
+
+TEST(FrameJoin, BoundsWhatItKeeps) {
+  FrameJoin<int, int> join(4);
+  for (int i = 0; i < 10; ++i) EXPECT_FALSE(join.push_left(static_cast<uint64_t>(i), i));
+  EXPECT_EQ(join.pending_left(), 4u);
+  EXPECT_EQ(join.dropped(), 6u);
+  EXPECT_TRUE(join.push_right(9, 9));
+}
+
+}  // namespace

@@ -1,0 +1,126 @@
+// The emotion model (4-29..4-31): orientation, the update reading, Direct mode.
+#include "conbe/emotion/emotion_model.hpp"
+#include "conbe/emotion/emotion_transition.hpp"
+#include "conbe/emotion/stochastic.hpp"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+namespace {
+
+using namespace conbe::emotion;
+
+constexpr std::size_t N = index(EmotionClass::Neutral), H = index(EmotionClass::Hope),
+                      HA = index(EmotionClass::Happiness), S = index(EmotionClass::Sadness),
+                      F = index(EmotionClass::Fear), D = index(EmotionClass::Disgust);
+
+/// A q with 0.5 on the diagonal and 0.1 elsewhere (columns sum to 1).
+EmotionMatrix flat_q() {
+  EmotionMatrix q{};
+  for (std::size_t r = 0; r < kEmotionCount; ++r)
+    for (std::size_t c = 0; c < kEmotionCount; ++c) q(r, c) = r == c ? 0.5 : 0.1;
+  return q;
+}
+
+TEST(EmotionTransition, EqualFactorsLeaveQUnchanged) {
+  const auto q = flat_q();
+  const EmotionVector e{0.4, 0.4, 0.4, 0.4, 0.4, 0.4};
+  const auto a = emotion_transition_matrix(q, e);
+  for (std::size_t i = 0; i < q.column_major.size(); ++i) EXPECT_NEAR(a.column_major[i], q.column_major[i], 1e-15);
+}
+
+TEST(EmotionTransition, NeutralColumnFollowsEquation431) {
+  const auto q = flat_q();
+  const EmotionVector e{0.2, 0.6, 0.9, 0.1, 0.0, 0.3};
+  const auto a = emotion_transition_matrix(q, e);
+  // a_{H/N} = q2 + (e_Hope - e_Neutral) q2, ..., a_{N/N} = 1 - sum: no clamping needed here
+  EXPECT_NEAR(a(H, N), 0.1 + (0.6 - 0.2) * 0.1, 1e-15);
+  EXPECT_NEAR(a(HA, N), 0.1 + (0.9 - 0.2) * 0.1, 1e-15);
+  EXPECT_NEAR(a(S, N), 0.1 + (0.1 - 0.2) * 0.1, 1e-15);
+  EXPECT_NEAR(a(F, N), 0.1 + (0.0 - 0.2) * 0.1, 1e-15);
+  EXPECT_NEAR(a(D, N), 0.1 + (0.3 - 0.2) * 0.1, 1e-15);
+  EXPECT_NEAR(a(N, N), 1.0 - (0.14 + 0.17 + 0.09 + 0.08 + 0.11), 1e-15);
+  // the same rule for every source column: here Happiness
+  EXPECT_NEAR(a(H, HA), 0.1 + (0.6 - 0.9) * 0.1, 1e-15);
+}
+
+TEST(EmotionTransition, ClampsAndRenormalisesWhenTheDiagonalWouldGoNegative) {
+  EmotionMatrix q{};
+  for (std::size_t c = 0; c < kEmotionCount; ++c)
+    for (std::size_t r = 0; r < kEmotionCount; ++r) q(r, c) = r == c ? 0.0 : 0.2;
+  const EmotionVector e{0.0, 1.0, 1.0, 1.0, 1.0, 1.0};
+  const auto a = emotion_transition_matrix(q, e);  // column N: off-diagonals 0.4 each, sum 2
+  EXPECT_TRUE(is_column_stochastic(a));
+  EXPECT_DOUBLE_EQ(a(N, N), 0.0);
+  EXPECT_NEAR(a(H, N), 0.2, 1e-15);
+}
+
+TEST(EmotionModel, PropagatesColumnsNotRows) {
+  // A one-hot Emotion_k picks the column of its state: Emotion_{k+1} = A e_B = A(:, B).
+  EmotionMatrix q{};
+  for (std::size_t c = 0; c < kEmotionCount; ++c) q(c, c) = 1.0;
+  q(H, H) = 0.3;
+  q(HA, H) = 0.7;  // from Hope to Happiness
+  EmotionModelConfig config;
+  config.q = q;
+  config.initial = {0, 1, 0, 0, 0, 0};
+  EmotionModel model(config);
+  const auto step = model.step({0.5, 0.5, 0.5, 0.5, 0.5, 0.5});
+  EXPECT_NEAR(step.probabilities[HA], 0.7, 1e-15);
+  EXPECT_NEAR(step.probabilities[H], 0.3, 1e-15);
+  EXPECT_EQ(step.expressed, EmotionClass::Happiness);
+  EXPECT_EQ(step.step, 1u);
+}
+
+TEST(EmotionModel, DirectModeExpressesTheLargestFactor) {
+  EmotionModelConfig config;
+  config.q = flat_q();
+  config.mode = ExpressionMode::Direct;
+  EmotionModel model(config);
+  auto step = model.step({0.1, 0.2, 0.3, 0.9, 0.2, 0.1});
+  EXPECT_EQ(step.expressed, EmotionClass::Sadness);
+  EXPECT_NEAR(step.probabilities[S], 0.9 / 1.8, 1e-15);
+  step = model.step({0.1, 0.7, 0.3, 0.2, 0.2, 0.1});  // no memory
+  EXPECT_EQ(step.expressed, EmotionClass::Hope);
+}
+
+TEST(EmotionModel, MarkovModeRemembers) {
+  // One frame of strong Fear factors does not flip a settled Happiness at once.
+  EmotionModelConfig config;
+  config.q = flat_q();
+  config.initial = {0, 0, 1, 0, 0, 0};
+  EmotionModel model(config);
+  const auto step = model.step({0.1, 0.1, 0.1, 0.1, 1.0, 0.1});
+  EXPECT_EQ(step.expressed, EmotionClass::Happiness);
+}
+
+TEST(EmotionModel, SamplingIsSeededAndReproducible) {
+  EmotionModelConfig config;
+  config.q = flat_q();
+  config.selection = SelectionMode::Sample;
+  config.seed = 11;
+  EmotionModel a(config), b(config);
+  for (int i = 0; i < 200; ++i) {
+    const EmotionVector e{0.3, 0.4, 0.5, 0.2, 0.1, 0.2};
+    EXPECT_EQ(a.step(e).expressed, b.step(e).expressed);
+  }
+}
+
+TEST(EmotionModel, RejectsANonStochasticQ) {
+  EmotionModelConfig config;
+  config.q = flat_q();
+  config.q(N, N) = 0.6;
+  EXPECT_THROW(EmotionModel{config}, std::invalid_argument);
+}
+
+TEST(FactorScaling, MinMaxStretchesToTheUnitInterval) {
+  const auto f = scale_factors(EmotionVector{0.4, 0.5, 0.6, 0.4, 0.45, 0.4}, FactorScaling::MinMax);
+  EXPECT_DOUBLE_EQ(f[0], 0.0);
+  EXPECT_DOUBLE_EQ(f[2], 1.0);
+  EXPECT_NEAR(f[1], 0.5, 1e-12);
+  const auto flat = scale_factors(EmotionVector{0.3, 0.3, 0.3, 0.3, 0.3, 0.3}, FactorScaling::MinMax);
+  for (double x : flat) EXPECT_EQ(x, 0.0);
+}
+
+}  // namespace

@@ -1,0 +1,168 @@
+// What each behavior's primitive does (Table 4.2), driven by stamps only.
+#include "conbe/motion/motion_controller.hpp"
+
+#include <gtest/gtest.h>
+
+namespace cm = conbe::motion;
+using cm::Behavior;
+using cm::Camera;
+using cm::ColorClass;
+
+namespace {
+cm::CameraView view_with(ColorClass c, double u_px, double v_px, double dist_cm) {
+  cm::CameraView v;
+  v.classes[static_cast<std::size_t>(c)] = cm::BlobObservation{u_px, v_px, dist_cm, 80, 60};
+  return v;
+}
+
+// A fixed object (base frame) as the hand camera sees it at the controller's current posture.
+cm::CameraView seen_by_hand(const cm::MotionController& ctl, ColorClass c, const Eigen::Vector3d& object) {
+  cm::ArmAngles a;
+  for (int i = 0; i < 6; ++i) a[i] = ctl.arm_position_rad()[i];
+  const Eigen::Vector3d p = cm::to_frame(cm::hand_pose(a, ctl.config().arm), object);
+  const auto& cam = ctl.config().hand_camera;
+  if (p.x() <= 0.005) return {};
+  const double u = cam.cx_px - cam.fx_px * p.y() / p.x();
+  const double v = cam.cy_px - cam.fy_px * p.z() / p.x();
+  if (u < 0 || u > 79 || v < 0 || v > 59) return {};
+  return view_with(c, u, v, 100.0 * p.norm());
+}
+
+struct Controller : ::testing::Test {
+  cm::MotionController ctl{cm::MotionConfig::defaults()};
+  double t = 100.0;
+  // Runs `seconds` of 30 Hz frames from both cameras.
+  void run(double seconds, const cm::CameraView& head, const cm::CameraView& hand) {
+    for (int i = 0; i < static_cast<int>(seconds * 30); ++i) {
+      t += 1.0 / 30;
+      ctl.on_features(Camera::Head, head, t);
+      ctl.on_features(Camera::Hand, hand, t);
+    }
+  }
+};
+}  // namespace
+
+TEST_F(Controller, HoldsHomeBeforeTheFirstBehavior) {
+  EXPECT_TRUE(ctl.on_features(Camera::Head, view_with(ColorClass::Green, 70, 10, 30), t));
+  run(2.0, view_with(ColorClass::Green, 70, 10, 30), {});
+  const auto home = cm::MotionConfig::defaults();
+  for (std::size_t i = 0; i < 7; ++i) EXPECT_DOUBLE_EQ(ctl.arm_position_rad()[i], home.arm_joints[i].home_rad);
+  EXPECT_DOUBLE_EQ(ctl.head_position_rad()[0], 0.0);
+}
+
+TEST_F(Controller, LookAroundSweepsTheHead) {
+  ctl.on_behavior(Behavior::LookAroundGreen, t);
+  double min_yaw = 0, max_yaw = 0;
+  for (int i = 0; i < 30 * 8; ++i) {
+    t += 1.0 / 30;
+    ctl.on_features(Camera::Head, {}, t);
+    min_yaw = std::min(min_yaw, ctl.head_position_rad()[0]);
+    max_yaw = std::max(max_yaw, ctl.head_position_rad()[0]);
+  }
+  EXPECT_GT(max_yaw, 0.7);
+  EXPECT_LT(min_yaw, -0.7);
+}
+
+TEST_F(Controller, InterestTurnsTheHeadTowardTheObject) {
+  ctl.on_behavior(Behavior::InterestGreen, t);
+  // Green to the right of the head camera's centre: the head turns right (negative yaw).
+  run(1.0, view_with(ColorClass::Green, 70, 29.5, 40), {});
+  EXPECT_LT(ctl.head_position_rad()[0], -0.1);
+}
+
+TEST_F(Controller, InterestPointsTheHandAtAnObjectSeenByTheHandCamera) {
+  ctl.on_behavior(Behavior::InterestGreen, t);
+  // Above the hand camera's centre: the wrist pitches up until the hand points at it.
+  const Eigen::Vector3d object(0.65, 0.0, -0.05);
+  for (int i = 0; i < 60; ++i) {
+    t += 1.0 / 30;
+    ctl.on_features(Camera::Hand, seen_by_hand(ctl, ColorClass::Green, object), t);
+  }
+  EXPECT_GT(ctl.arm_position_rad()[5], 0.1);
+  EXPECT_EQ(ctl.last_stage(), cm::PostureStage::Wrist);
+  const auto view = seen_by_hand(ctl, ColorClass::Green, object);
+  ASSERT_TRUE(view.of(ColorClass::Green));
+  EXPECT_NEAR(view.of(ColorClass::Green)->centroid_y_px, 29.5, 1.0);  // centred
+  EXPECT_NEAR(view.of(ColorClass::Green)->centroid_x_px, 39.5, 1.0);
+}
+
+TEST_F(Controller, ApproachThenCatchClosesTheFingers) {
+  ctl.on_behavior(Behavior::ApproachGreen, t);
+  const Eigen::Vector3d object(0.545, -0.02, -0.109);
+  const auto object_view = [&] { return seen_by_hand(ctl, ColorClass::Green, object); };
+  const auto palm_distance = [&] {
+    cm::ArmAngles a;
+    for (int i = 0; i < 6; ++i) a[i] = ctl.arm_position_rad()[i];
+    return (cm::hand_position(a, ctl.config().arm) - object).norm();
+  };
+  const double d0 = palm_distance();
+  for (int i = 0; i < 90; ++i) {
+    t += 1.0 / 30;
+    ctl.on_features(Camera::Hand, object_view(), t);
+  }
+  EXPECT_EQ(ctl.arm_position_rad()[6], 0.0);  // approach keeps the fingers open
+  EXPECT_LT(palm_distance(), d0);
+  EXPECT_NEAR(palm_distance(), ctl.config().approach_standoff_m, 0.03);
+  ctl.on_behavior(Behavior::CatchGreen, t);
+  for (int i = 0; i < 150; ++i) {
+    t += 1.0 / 30;
+    const auto v = object_view();
+    ctl.on_features(Camera::Hand, v, t);
+    if (i % 10 == 0) std::printf("DBG %d d=%.3f seen=%d stage=%d\n", i, palm_distance(), v.of(ColorClass::Green).has_value(), (int)ctl.last_stage());
+  }
+  EXPECT_GT(ctl.arm_position_rad()[6], 0.5);  // closing
+}
+
+TEST_F(Controller, AlertHoldsTheArm) {
+  ctl.on_behavior(Behavior::InterestGreen, t);
+  run(0.5, {}, view_with(ColorClass::Green, 10, 5, 30));
+  ctl.on_behavior(Behavior::AlertBlue, t);
+  run(0.5, view_with(ColorClass::Blue, 60, 30, 30), view_with(ColorClass::Blue, 10, 50, 20));
+  const auto held = ctl.arm_position_rad();
+  run(1.0, view_with(ColorClass::Blue, 60, 30, 30), view_with(ColorClass::Blue, 70, 10, 20));
+  for (std::size_t i = 0; i < 7; ++i) EXPECT_NEAR(ctl.arm_position_rad()[i], held[i], 0.05);
+  EXPECT_LT(ctl.head_position_rad()[0], -0.1);  // watching the blue object on the right
+}
+
+TEST_F(Controller, AvoidWithdrawsAwayFromTheObject) {
+  ctl.on_behavior(Behavior::AvoidBlue, t);
+  const cm::ArmAngles home{0.0, -0.8, 0.0, 0.8, 0.0, 0.0};
+  const double before = (cm::hand_position(home, ctl.config().arm) - Eigen::Vector3d(0.595, 0.06, -0.129)).norm();
+  const Eigen::Vector3d blue(0.595, 0.06, -0.129);  // in front, to the left
+  for (int i = 0; i < 120; ++i) {
+    t += 1.0 / 30;
+    ctl.on_features(Camera::Hand, seen_by_hand(ctl, ColorClass::Blue, blue), t);
+  }
+  cm::ArmAngles a;
+  for (int i = 0; i < 6; ++i) a[i] = ctl.arm_position_rad()[i];
+  EXPECT_LT(a[0], -0.3);  // turned right, away from the object
+  EXPECT_GT((cm::hand_position(a, ctl.config().arm) - blue).norm(), before + 0.1);
+}
+
+TEST_F(Controller, SadnessMovesSlower) {
+  cm::MotionController happy{cm::MotionConfig::defaults()};
+  cm::MotionController sad{cm::MotionConfig::defaults()};
+  happy.on_emotion(cm::Emotion::Happiness, 0);
+  sad.on_emotion(cm::Emotion::Sadness, 0);
+  happy.on_behavior(Behavior::AvoidBlue, 0);
+  sad.on_behavior(Behavior::AvoidBlue, 0);
+  for (int i = 1; i <= 30; ++i) {
+    happy.on_features(Camera::Head, {}, i / 30.0);
+    sad.on_features(Camera::Head, {}, i / 30.0);
+  }
+  EXPECT_GT(std::abs(happy.arm_position_rad()[3] - 0.8), std::abs(sad.arm_position_rad()[3] - 0.8));
+  EXPECT_LT(sad.arm_speed_rad_s()[0], happy.arm_speed_rad_s()[0]);
+}
+
+TEST_F(Controller, SameStampReplansAndOlderStampsChangeNothing) {
+  ctl.on_behavior(Behavior::InterestGreen, t);
+  t += 0.1;
+  ctl.on_features(Camera::Head, {}, t);
+  const auto before = ctl.head_position_rad();
+  // The head frame of the same stamp arrives: the step is re-planned toward the object.
+  EXPECT_TRUE(ctl.on_features(Camera::Head, view_with(ColorClass::Green, 75, 29.5, 40), t));
+  EXPECT_LT(ctl.head_position_rad()[0], before[0]);
+  const auto now = ctl.head_position_rad();
+  EXPECT_FALSE(ctl.on_features(Camera::Head, view_with(ColorClass::Green, 5, 29.5, 40), t - 1.0));
+  EXPECT_EQ(ctl.head_position_rad(), now);
+}
