@@ -27,17 +27,23 @@ std::vector<std::string> strings(const rt::ConfigNode& parent, const std::string
 
 LaunchFile load_launch_file(const std::string& path, const std::string& run_dir) {
   const rt::ConfigNode root = rt::ConfigNode::load_file(path);
-  root.expect_only({"stop_timeout_s", "components", "description"});
+  root.expect_only({"stop_timeout_s", "components", "description", "ready"});
   const std::string config_dir = std::filesystem::absolute(path).parent_path().lexically_normal().string();
   const std::map<std::string, std::string> vars = {{"run_dir", run_dir}, {"config_dir", config_dir}};
 
   LaunchFile launch;
   launch.path = path;
   if (root.has("stop_timeout_s")) launch.stop_timeout_s = root.get_in("stop_timeout_s", 0.1, 120);
+  auto ready_mode = [](const rt::ConfigNode& node) {
+    const std::string mode = node.get<std::string>("ready");
+    if (mode != "started" && mode != "notify") node.child("ready").fail("expected started or notify, got '" + mode + "'");
+    return mode;
+  };
+  const std::string default_ready = root.has("ready") ? ready_mode(root) : "started";
   std::set<std::string> names;
   for (const auto& c : root.child("components").elements()) {
     c.expect_only({"name", "executable", "params", "args", "overrides", "restart", "max_restarts", "backoff_s",
-                   "wait_for_file", "ready_timeout_s", "on_exit", "env"});
+                   "wait_for_file", "ready_timeout_s", "on_exit", "env", "ready"});
     ComponentSpec spec;
     spec.name = c.get<std::string>("name");
     if (!names.insert(spec.name).second) c.child("name").fail("component name '" + spec.name + "' used twice");
@@ -61,6 +67,8 @@ LaunchFile load_launch_file(const std::string& path, const std::string& run_dir)
     }
     if (c.has("max_restarts")) spec.max_restarts = static_cast<int>(c.get_in("max_restarts", 0, 1000));
     if (c.has("backoff_s")) spec.backoff_s = c.get_in("backoff_s", 0.0, 60.0);
+    spec.ready_file = run_dir + "/" + spec.name + ".ready";
+    if ((c.has("ready") ? ready_mode(c) : default_ready) == "notify") spec.wait_for_file = spec.ready_file;
     if (c.has("wait_for_file")) spec.wait_for_file = substitute(c.get<std::string>("wait_for_file"), vars);
     if (c.has("ready_timeout_s")) spec.ready_timeout_s = c.get_in("ready_timeout_s", 0.1, 600);
     if (c.has("on_exit")) {

@@ -102,7 +102,9 @@ class Run {
     if (!c.spec.params_file.empty()) argv.insert(argv.end(), {"--params", c.spec.params_file});
     argv.insert(argv.end(), c.spec.args.begin(), c.spec.args.end());
     argv.insert(argv.end(), c.spec.overrides.begin(), c.spec.overrides.end());
-    std::vector<std::string> env = {"CONBE_RUN_DIR=" + run_dir_};
+    std::vector<std::string> env = {"CONBE_RUN_DIR=" + run_dir_, "CONBE_READY_FILE=" + c.spec.ready_file};
+    std::error_code ignored;
+    std::filesystem::remove(c.spec.ready_file, ignored);
     for (const auto& [k, v] : c.spec.env) env.push_back(k + "=" + v);
 
     const pid_t parent = getpid();
@@ -236,7 +238,7 @@ class Run {
       if (next_ > 0 && !prev.spec.wait_for_file.empty() && !std::filesystem::exists(prev.spec.wait_for_file)) {
         const double waited_s = std::chrono::duration<double>(Clock::now() - prev.started_at).count();
         if (prev.state == State::Running && waited_s > prev.spec.ready_timeout_s) {
-          log_.error("component '", prev.spec.name, "' did not create ", prev.spec.wait_for_file, " within ",
+          log_.error("component '", prev.spec.name, "' was not ready (", prev.spec.wait_for_file, ") within ",
                      prev.spec.ready_timeout_s, " s: launch failed");
           prev.state = State::Failed;
           begin_shutdown(1);

@@ -14,6 +14,7 @@
 #include <atomic>
 #include <condition_variable>
 #include <cstring>
+#include <fstream>
 #include <iostream>
 #include <list>
 #include <map>
@@ -535,6 +536,8 @@ int run_component(const std::string& name, Parameters params, int argc, char** a
   try {
     Node node(name, std::move(params), argc, argv, options);
     setup(node);
+    // Tell conbe-launch that this component is set up (its ordered start waits for it).
+    if (const char* ready = std::getenv("CONBE_READY_FILE"); ready && *ready) std::ofstream(ready) << getpid() << "\n";
     const int code = node.spin();
     node.log().info("stopped");
     return code;

@@ -11,7 +11,10 @@
 //       restart: never              # never | on-failure | always
 //       max_restarts: 5             # then it has failed for good
 //       backoff_s: 0.5              # first delay before a restart, doubled each time (max 8 s)
-//       wait_for_file: "${run_dir}/dxl"  # start the next component only once this exists
+//       ready: notify               # started | notify: start the next component only once this one
+//                                   # is ready (a conbe component says so once set up, by creating
+//                                   # $CONBE_READY_FILE); default: the top-level `ready`, else started
+//       wait_for_file: "${run_dir}/dxl"  # or: once this file exists
 //       ready_timeout_s: 10
 //       on_exit: continue           # continue | shutdown (a clean exit ends the whole launch)
 //
@@ -38,7 +41,8 @@ struct ComponentSpec {
   RestartPolicy restart = RestartPolicy::Never;
   int max_restarts = 5;
   double backoff_s = 0.5;
-  std::string wait_for_file;
+  std::string wait_for_file;  // the file whose existence means ready ("" = ready once started)
+  std::string ready_file;     // $CONBE_READY_FILE of this component
   double ready_timeout_s = 10.0;
   OnExit on_exit = OnExit::Continue;
   std::map<std::string, std::string> env;

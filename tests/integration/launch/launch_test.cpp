@@ -1,0 +1,229 @@
+// conbe-launch as a real process, supervising small shell components that log what happens to them.
+#include "conbe/launch/shm_cleaner.hpp"
+#include "conbe/testing/process.hpp"
+#include "conbe/testing/temp_dir.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+using namespace std::chrono_literals;
+using conbe::testing::bin;
+using conbe::testing::Process;
+using conbe::testing::TempDir;
+using ::testing::HasSubstr;
+
+namespace {
+
+/// A component that logs "start NAME" and, on SIGTERM, "stop NAME", into EVENTS.
+constexpr const char* kWellBehaved = R"(#!/bin/sh
+trap 'echo "stop $NAME" >> "$EVENTS"; exit 0' TERM
+echo "start $NAME $$" >> "$EVENTS"
+echo "args: $*"
+touch "$CONBE_READY_FILE"
+while true; do sleep 0.05; done
+)";
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+int count(const std::string& text, const std::string& what) {
+  int n = 0;
+  for (size_t pos = text.find(what); pos != std::string::npos; pos = text.find(what, pos + 1)) ++n;
+  return n;
+}
+
+bool wait_until(const std::function<bool()>& condition, std::chrono::milliseconds timeout = 20s) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (condition()) return true;
+    std::this_thread::sleep_for(20ms);
+  }
+  return condition();
+}
+
+class Launch : public ::testing::Test {
+ protected:
+  std::string script(const std::string& name, const std::string& text) {
+    const std::string path = dir_.write(name, text);
+    std::filesystem::permissions(path, std::filesystem::perms::owner_all);
+    return path;
+  }
+  std::string component(const std::string& name, const std::string& exe, const std::string& extra = "") {
+    return "  - name: " + name + "\n    executable: " + exe + "\n    env: {NAME: " + name + ", EVENTS: " + events() +
+           "}\n" + extra;
+  }
+  std::string events() const { return dir_.file("events.log"); }
+  std::string launch_file(const std::string& components, const std::string& header = "stop_timeout_s: 2\nready: notify\n") {
+    return dir_.write("launch.yaml", header + "components:\n" + components);
+  }
+  TempDir dir_;
+};
+
+}  // namespace
+
+TEST_F(Launch, StartsInOrderAndStopsInReverseOrder) {
+  const std::string exe = script("ok.sh", kWellBehaved);
+  Process launch({bin("conbe-launch"),
+                  launch_file(component("first", exe) + component("second", exe) + component("third", exe))});
+  ASSERT_TRUE(wait_until([&] { return count(read_file(events()), "start") == 3; })) << launch.output();
+  launch.signal(SIGTERM);
+  EXPECT_EQ(launch.wait(20s), 0) << launch.output();
+  const std::string log = read_file(events());
+  EXPECT_LT(log.find("start first"), log.find("start second"));
+  EXPECT_LT(log.find("start second"), log.find("start third"));
+  EXPECT_LT(log.find("stop third"), log.find("stop second"));
+  EXPECT_LT(log.find("stop second"), log.find("stop first"));
+  EXPECT_THAT(launch.output(), HasSubstr("second | args:"));  // output is prefixed with the component's name
+}
+
+TEST_F(Launch, RestartsACrashedComponentWithBackoffThenFailsForGood) {
+  const std::string crash = script("crash.sh", "#!/bin/sh\necho \"start $NAME\" >> \"$EVENTS\"\nexit 3\n");
+  Process launch({bin("conbe-launch"),
+                  launch_file(component("flaky", crash, "    ready: started\n    restart: on-failure\n    max_restarts: 2\n    backoff_s: 0.2\n"))});
+  EXPECT_EQ(launch.wait(30s), 1) << launch.output();
+  EXPECT_EQ(count(read_file(events()), "start flaky"), 3);
+  const std::string out = launch.output();
+  EXPECT_THAT(out, HasSubstr("flaky exited with code 3: restart 1 of 2 in 0.2 s"));
+  EXPECT_THAT(out, HasSubstr("restart 2 of 2 in 0.4 s"));  // the delay doubles
+  EXPECT_THAT(out, HasSubstr("component 'flaky' exited with code 3 and has no restarts left: it failed for good"));
+}
+
+TEST_F(Launch, AlwaysRestartsEvenACleanExit) {
+  const std::string once = script("once.sh", "#!/bin/sh\necho \"start $NAME\" >> \"$EVENTS\"\nexit 0\n");
+  Process launch({bin("conbe-launch"),
+                  launch_file(component("again", once, "    ready: started\n    restart: always\n    max_restarts: 2\n    backoff_s: 0.05\n"))});
+  EXPECT_EQ(launch.wait(30s), 0) << launch.output();
+  EXPECT_EQ(count(read_file(events()), "start again"), 3);
+}
+
+TEST_F(Launch, SigkillOfTheLauncherLeavesNoChildRunning) {
+  const std::string exe = script("ok.sh", kWellBehaved);
+  Process launch({bin("conbe-launch"), launch_file(component("a", exe) + component("b", exe))});
+  ASSERT_TRUE(wait_until([&] { return count(read_file(events()), "start") == 2; })) << launch.output();
+  std::vector<pid_t> pids;
+  std::istringstream lines(read_file(events()));
+  for (std::string word, name; lines >> word >> name;) {
+    pid_t pid = 0;
+    lines >> pid;
+    pids.push_back(pid);
+  }
+  ASSERT_EQ(pids.size(), 2u);
+  launch.signal(SIGKILL);
+  launch.wait(10s);
+  for (pid_t pid : pids) EXPECT_TRUE(wait_until([pid] { return ::kill(pid, 0) != 0; })) << "pid " << pid << " survived";
+  EXPECT_EQ(count(read_file(events()), "stop"), 2);  // each child got SIGTERM and shut down itself
+}
+
+TEST_F(Launch, AComponentThatCannotStartFailsTheLaunchClearly) {
+  Process missing({bin("conbe-launch"), launch_file(component("ghost", "conbe-no-such-component"))});
+  EXPECT_EQ(missing.wait(20s), 1);
+  EXPECT_THAT(missing.output(), HasSubstr("component 'ghost': executable 'conbe-no-such-component' not found"));
+
+  // A real component with a bad parameter exits 2; the launch fails and says which one.
+  const std::string params = dir_.write("bad.yaml", "no_such_parameter: 1\n");
+  Process bad({bin("conbe-launch"), launch_file("  - name: monitor\n    executable: conbe-monitor\n    params: " +
+                                                params + "\n    args: [hz, x]\n")});
+  EXPECT_EQ(bad.wait(20s), 1) << bad.output();
+  EXPECT_THAT(bad.output(), HasSubstr("key 'no_such_parameter': unknown key"));
+  EXPECT_THAT(bad.output(), HasSubstr("component 'monitor' exited with code 2"));
+}
+
+TEST_F(Launch, MalformedLaunchFileNamesFileLineAndKey) {
+  const std::string file = dir_.write("broken.yaml", "components:\n  - name: a\n    executable: x\n    restart: sometimes\n");
+  Process launch({bin("conbe-launch"), file});
+  EXPECT_EQ(launch.wait(20s), 2);
+  EXPECT_THAT(launch.output(), HasSubstr("broken.yaml:4: key 'components[0].restart': expected never, on-failure or always"));
+}
+
+TEST_F(Launch, OverridesGoToTheComponentsThatTakeThem) {
+  const std::string exe = script("ok.sh", kWellBehaved);
+  const std::string with = dir_.write("with.yaml", "dataset: default\n");
+  const std::string without = dir_.write("without.yaml", "other: 1\n");
+  Process launch({bin("conbe-launch"),
+                  launch_file(component("replay", exe, "    params: " + with + "\n") +
+                              component("other", exe, "    params: " + without + "\n")),
+                  "dataset:=/data/c1", "other.other:=2"});
+  ASSERT_TRUE(wait_until([&] { return count(launch.output(), "args:") == 2; })) << launch.output();
+  EXPECT_THAT(launch.output(), HasSubstr("replay | args: --params " + with + " dataset:=/data/c1"));
+  EXPECT_THAT(launch.output(), HasSubstr("other | args: --params " + without + " other:=2"));
+  launch.stop();
+
+  Process nobody({bin("conbe-launch"), launch_file(component("a", exe)), "nosuch:=1"});
+  EXPECT_EQ(nobody.wait(20s), 2);
+  EXPECT_THAT(nobody.output(), HasSubstr("no component of"));
+}
+
+TEST_F(Launch, KillsAComponentThatIgnoresSigtermAfterTheTimeout) {
+  const std::string stubborn = script("stubborn.sh", "#!/bin/sh\ntrap '' TERM\necho \"start $NAME $$\" >> \"$EVENTS\"\n"
+                                                     "while true; do sleep 0.05; done\n");
+  Process launch({bin("conbe-launch"), launch_file(component("stubborn", stubborn, "    ready: started\n"), "stop_timeout_s: 0.5\n")});
+  ASSERT_TRUE(wait_until([&] { return count(read_file(events()), "start") == 1; }));
+  launch.signal(SIGINT);
+  EXPECT_EQ(launch.wait(20s), 0) << launch.output();
+  EXPECT_THAT(launch.output(), HasSubstr("stubborn did not stop within 0.5 s: SIGKILL"));
+}
+
+TEST(ShmCleaner, RemovesZombieSegmentsAndPortsButNotLiveOnes) {
+  TempDir shm;
+  for (const char* f : {"fastrtps_0123456789abcdef", "fastrtps_0123456789abcdef_el", "fastrtps_port7411",
+                        "fastrtps_port7411_el", "sem.fastrtps_port7411_mutex", "fastrtps_fedcba9876543210",
+                        "fastrtps_fedcba9876543210_el", "unrelated"})
+    shm.write(f, "x");
+  // A live process holds its segment's lock.
+  const int fd = ::open(shm.file("fastrtps_fedcba9876543210_el").c_str(), O_RDWR);
+  ASSERT_EQ(::flock(fd, LOCK_SH), 0);
+  const auto result = conbe::launch::clean_zombie_shm(shm.path());
+  ::close(fd);
+  EXPECT_EQ(result.zombie_segments, 1);
+  EXPECT_EQ(result.zombie_ports, 1);
+  namespace fs = std::filesystem;
+  EXPECT_FALSE(fs::exists(shm.file("fastrtps_0123456789abcdef")));
+  EXPECT_FALSE(fs::exists(shm.file("sem.fastrtps_port7411_mutex")));
+  EXPECT_TRUE(fs::exists(shm.file("fastrtps_fedcba9876543210")));
+  EXPECT_TRUE(fs::exists(shm.file("unrelated")));
+}
+
+TEST_F(Launch, CleansSharedMemoryThatACrashedFastDdsProcessLeft) {
+  // A real Fast DDS process killed with SIGKILL leaves its segments behind in /dev/shm.
+  auto shm_files = [] {
+    std::set<std::string> names;
+    for (const auto& e : std::filesystem::directory_iterator("/dev/shm"))
+      if (e.path().filename().string().rfind("fastrtps_", 0) == 0) names.insert(e.path().filename().string());
+    return names;
+  };
+  const auto before = shm_files();
+  {
+    Process victim({bin("conbe-monitor"), "hz", "nothing"});
+    ASSERT_TRUE(wait_until([&] {
+      for (const auto& f : shm_files())
+        if (!before.count(f)) return true;
+      return false;
+    })) << "the monitor made no shared memory";
+    victim.signal(SIGKILL);
+    victim.wait(10s);
+  }
+  std::set<std::string> leftovers;
+  for (const auto& f : shm_files())
+    if (!before.count(f)) leftovers.insert(f);
+  ASSERT_FALSE(leftovers.empty());
+
+  const std::string exe = script("quick.sh", "#!/bin/sh\nexit 0\n");
+  Process launch({bin("conbe-launch"), launch_file(component("quick", exe, "    ready: started\n"))});
+  EXPECT_EQ(launch.wait(20s), 0) << launch.output();
+  EXPECT_THAT(launch.output(), HasSubstr("removed stale Fast DDS shared memory"));
+  for (const auto& f : leftovers) EXPECT_FALSE(std::filesystem::exists("/dev/shm/" + f)) << f;
+}
