@@ -49,7 +49,9 @@ TEST(ExpressionConfig, ShippedEmotionConfigIsStochasticWithAStrongDiagonal) {
   EXPECT_EQ(c.selection, emotion::SelectionMode::Argmax);
   for (std::size_t i = 0; i < emotion::kEmotionCount; ++i) {
     for (std::size_t j = 0; j < emotion::kEmotionCount; ++j) {
-      if (i != j) EXPECT_GT(c.q(i, i), c.q(j, i)) << "column " << i;
+      if (i != j) {
+        EXPECT_GT(c.q(i, i), c.q(j, i)) << "column " << i;
+      }
     }
   }
   using emotion::EmotionClass;

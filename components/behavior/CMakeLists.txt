@@ -1,0 +1,12 @@
+# Behavior selection (§4.3.2, 4-32..4-34).
+# conbe_behavior: the pure library. conbe_behavior_config: reading bringup/config/behavior.yaml.
+# conbe-behavior: the process.
+add_library(conbe_behavior STATIC src/behavior_transition.cpp src/behavior_model.cpp)
+target_include_directories(conbe_behavior PUBLIC include)
+target_link_libraries(conbe_behavior PUBLIC conbe_emotion)
+
+add_library(conbe_behavior_config STATIC src/behavior_config.cpp)
+target_link_libraries(conbe_behavior_config PUBLIC conbe_behavior conbe_emotion_config conbe_runtime)
+
+add_executable(conbe-behavior src/main.cpp)
+target_link_libraries(conbe-behavior PRIVATE conbe_behavior_config conbe_runtime)

@@ -1,0 +1,54 @@
+#pragma once
+// The behavior selection module of §4.3.2: one step per (emotion, factors) pair of the same frame.
+//
+//   C_k+1        = update of q' by the behavioral factors b and affective factors e   (4-34)
+//   Behavior_k+1 = C_k+1 * Emotion_k+1                                                 (4-32)
+//   selected     = argmax or seeded sample of Behavior_k+1
+//
+// In Direct mode ("without Markov model", Verification II) Behavior_k+1 = b / sum(b).
+
+#include "conbe/behavior/behavior_transition.hpp"
+#include "conbe/emotion/expression_mode.hpp"
+#include "conbe/emotion/factor_scaling.hpp"
+#include "conbe/emotion/selection.hpp"
+
+#include <cstdint>
+
+namespace conbe::behavior {
+
+struct BehaviorModelConfig {
+  BehaviorMatrix q_prime{};  // initial C (q'1..q'54), column-stochastic
+  emotion::ExpressionMode mode = emotion::ExpressionMode::Markov;
+  emotion::SelectionMode selection = emotion::SelectionMode::Argmax;
+  uint64_t seed = 2;
+  double factor_gain = 1.0;  // gain of (b_X - e_j) in (4-34); 1 in the thesis
+  emotion::FactorScaling factor_scaling = emotion::FactorScaling::None;  // applied to b and to e, each on its own
+};
+
+struct BehaviorStep {
+  BehaviorVector probabilities{};
+  BehaviorClass selected = BehaviorClass::LookAroundGreen;
+  uint64_t step = 0;
+};
+
+class BehaviorModel {
+ public:
+  /// Throws std::invalid_argument if q' is not column-stochastic.
+  explicit BehaviorModel(BehaviorModelConfig config);
+
+  /// `emotion` is Emotion_{k+1} (a probability vector, renormalised here); `b` and `e` the factors
+  /// of the same frame (each in [0, 1]; clamped).
+  BehaviorStep step(const EmotionVector& emotion, const BehaviorVector& b, const EmotionVector& e);
+
+  [[nodiscard]] const BehaviorMatrix& transition() const { return c_; }
+  [[nodiscard]] uint64_t steps() const { return step_; }
+  [[nodiscard]] const BehaviorModelConfig& config() const { return config_; }
+
+ private:
+  BehaviorModelConfig config_;
+  BehaviorMatrix c_;
+  emotion::Selector selector_;
+  uint64_t step_ = 0;
+};
+
+}  // namespace conbe::behavior

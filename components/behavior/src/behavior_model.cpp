@@ -1,0 +1,37 @@
+#include "conbe/behavior/behavior_model.hpp"
+
+#include "conbe/emotion/stochastic.hpp"
+
+#include <stdexcept>
+
+namespace conbe::behavior {
+
+namespace {
+constexpr double kConfigTolerance = 1e-9;
+}
+
+BehaviorModel::BehaviorModel(BehaviorModelConfig config)
+    : config_(config), c_(config.q_prime), selector_(config.selection, config.seed) {
+  if (!emotion::is_column_stochastic(config_.q_prime, kConfigTolerance)) {
+    throw std::invalid_argument("behavior model: q' (initial C) must have entries in [0, 1] and columns summing to 1");
+  }
+}
+
+BehaviorStep BehaviorModel::step(const EmotionVector& emotion, const BehaviorVector& b, const EmotionVector& e) {
+  const BehaviorVector b_used = emotion::scale_factors(b, config_.factor_scaling);
+  const EmotionVector e_used = emotion::scale_factors(e, config_.factor_scaling);
+  c_ = behavior_transition_matrix(config_.q_prime, b_used, e_used, config_.factor_gain);  // eq. 4-34
+  BehaviorStep out;
+  if (config_.mode == emotion::ExpressionMode::Markov) {
+    out.probabilities = emotion::to_probabilities(
+        emotion::multiply(c_, emotion::to_probabilities(emotion)));  // eq. 4-32
+  } else {
+    out.probabilities = emotion::to_probabilities(b_used);  // without Markov model (§4.5.2)
+  }
+  ++step_;
+  out.selected = static_cast<BehaviorClass>(selector_.select(out.probabilities));
+  out.step = step_;
+  return out;
+}
+
+}  // namespace conbe::behavior

@@ -1,0 +1,87 @@
+// conbe-behavior: the behavior selection (§4.3.2) as a process.
+//   in:  emotion (read with Qos::Pipeline: every sample, see docs/expression.md), factors (Qos::Pipeline),
+//        joined exactly on the frame sequence number
+//   out: behavior (Qos::State)            Behavior_{k+1}, the selected behavior, the expressed emotion
+//        behavior/matrix (Qos::State)     the C used for that step (4-33, 4-34), column-major
+// Before the first pair, behavior/matrix holds q' (the initial C) and nothing is on behavior.
+#include "conbe/behavior/behavior_config.hpp"
+#include "conbe/behavior/behavior_model.hpp"
+#include "conbe/behavior/frame_join.hpp"
+#include "conbe/runtime/node.hpp"
+
+#include <memory>
+#include <string>
+
+namespace {
+
+using conbe_msgs::msg::BehaviorState;
+using conbe_msgs::msg::EmotionState;
+using conbe_msgs::msg::Factors;
+using conbe_msgs::msg::FrameRef;
+using conbe_msgs::msg::TransitionMatrix;
+namespace beh = conbe::behavior;
+namespace emo = conbe::emotion;
+
+TransitionMatrix to_message(const beh::BehaviorMatrix& c, const FrameRef& frame) {
+  TransitionMatrix m;
+  m.frame(frame);
+  m.rows(static_cast<uint32_t>(beh::BehaviorMatrix::kRows));
+  m.cols(static_cast<uint32_t>(beh::BehaviorMatrix::kCols));
+  m.column_major(std::vector<double>(c.column_major.begin(), c.column_major.end()));
+  return m;
+}
+
+/// Everything the callbacks share (they run one at a time on the spin thread).
+struct BehaviorProcess {
+  beh::BehaviorModel model;
+  beh::FrameJoin<EmotionState, Factors> join;
+  conbe::rt::Publisher<BehaviorState> behavior_pub;
+  conbe::rt::Publisher<TransitionMatrix> matrix_pub;
+
+  void on_pair(const EmotionState& emotion, const Factors& factors, conbe::rt::Node& node) {
+    beh::EmotionVector p{}, e{};
+    beh::BehaviorVector b{};
+    for (std::size_t i = 0; i < emo::kEmotionCount; ++i) {
+      p[i] = emotion.probabilities()[i];
+      e[i] = factors.affective()[i];
+    }
+    for (std::size_t i = 0; i < beh::kBehaviorCount; ++i) b[i] = factors.behavioral()[i];
+    const beh::BehaviorStep step = model.step(p, b, e);
+    BehaviorState out;
+    out.frame(factors.frame());
+    for (std::size_t i = 0; i < beh::kBehaviorCount; ++i) out.probabilities()[i] = step.probabilities[i];
+    out.selected(static_cast<uint8_t>(step.selected));
+    out.emotion(emotion.expressed());
+    out.step(step.step);
+    matrix_pub.publish(to_message(model.transition(), factors.frame()));
+    behavior_pub.publish(out);
+    node.set_value("step", static_cast<double>(step.step));
+    node.set_value("selected", std::string(beh::name(step.selected)));
+    node.set_value("join_dropped", static_cast<double>(join.dropped()));
+  }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  conbe::rt::Parameters params;
+  beh::declare_behavior_parameters(params);
+  return conbe::rt::run_component("behavior", params, argc, argv, [](conbe::rt::Node& node) {
+    const beh::BehaviorModelConfig config = beh::behavior_model_config(node.params());
+    auto process = std::make_shared<BehaviorProcess>(BehaviorProcess{
+        beh::BehaviorModel(config),
+        beh::FrameJoin<EmotionState, Factors>(static_cast<std::size_t>(node.params().get_int("join_capacity"))),
+        node.publisher<BehaviorState>("behavior", conbe::rt::Qos::State),
+        node.publisher<TransitionMatrix>("behavior/matrix", conbe::rt::Qos::State)});
+    process->matrix_pub.publish(to_message(process->model.transition(), FrameRef{}));
+
+    node.subscribe<EmotionState>("emotion", conbe::rt::Qos::Pipeline, [process, &node](const EmotionState& m) {
+      if (auto pair = process->join.push_left(m.frame().seq(), m)) process->on_pair(pair->first, pair->second, node);
+    });
+    node.subscribe<Factors>("factors", conbe::rt::Qos::Pipeline, [process, &node](const Factors& m) {
+      if (auto pair = process->join.push_right(m.frame().seq(), m)) process->on_pair(pair->first, pair->second, node);
+    });
+    node.set_status(conbe::rt::Health::Ok, std::string("running (") + std::string(emo::name(config.mode)) + ", " +
+                                               std::string(emo::name(config.selection)) + ")");
+  });
+}

@@ -1,0 +1,35 @@
+#pragma once
+// How the SOM's factors enter the updates (4-31) and (4-34).
+//
+// The thesis uses them as they come (each in [0, 1]). When a cognition stage produces factors that
+// differ little from each other (mean similarities all near 0.5, say), the differences e_A - e_B that
+// drive (4-31) are small and the q's alone decide; `MinMax` then stretches the factors of one step
+// to span [0, 1] (the smallest becomes 0, the largest 1) before they are used. See docs/expression.md.
+
+#include "conbe/emotion/matrix.hpp"
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string_view>
+
+namespace conbe::emotion {
+
+enum class FactorScaling : uint8_t { None, MinMax };
+
+[[nodiscard]] std::optional<FactorScaling> factor_scaling_from_name(std::string_view text);  // "none" | "minmax"
+[[nodiscard]] std::string_view name(FactorScaling scaling);
+
+/// The factors clamped to [0, 1], then scaled. MinMax of equal factors gives all zeros (no preference).
+template <std::size_t N> [[nodiscard]] Vector<N> scale_factors(Vector<N> f, FactorScaling scaling) {
+  for (double& x : f) x = (x >= 0.0) ? std::min(x, 1.0) : 0.0;  // also maps NaN to 0
+  if (scaling == FactorScaling::None) return f;
+  const auto [lo, hi] = std::minmax_element(f.begin(), f.end());
+  const double low = *lo;
+  const double range = *hi - low;
+  for (double& x : f) x = range > 0.0 ? (x - low) / range : 0.0;
+  return f;
+}
+
+}  // namespace conbe::emotion

@@ -1,0 +1,40 @@
+#include "conbe/emotion/emotion_model.hpp"
+
+#include "conbe/emotion/stochastic.hpp"
+
+#include <stdexcept>
+
+namespace conbe::emotion {
+
+namespace {
+constexpr double kConfigTolerance = 1e-9;  // q's and Emotion_0 as typed in YAML
+}
+
+EmotionModel::EmotionModel(EmotionModelConfig config)
+    : config_(config), a_(config.q), state_(config.initial), selector_(config.selection, config.seed) {
+  if (!is_column_stochastic(config_.q, kConfigTolerance)) {
+    throw std::invalid_argument("emotion model: q (initial A) must have entries in [0, 1] and columns summing to 1");
+  }
+  if (!is_probability_vector(config_.initial, kConfigTolerance)) {
+    throw std::invalid_argument("emotion model: the initial emotion must be a probability vector");
+  }
+  state_ = to_probabilities(state_);
+}
+
+EmotionStep EmotionModel::step(const EmotionVector& affective_factors) {
+  const EmotionVector e = scale_factors(affective_factors, config_.factor_scaling);
+  a_ = emotion_transition_matrix(config_.q, e, config_.factor_gain);  // eq. 4-31
+  if (config_.mode == ExpressionMode::Markov) {
+    state_ = to_probabilities(multiply(a_, state_));  // eq. 4-29, renormalised against rounding drift
+  } else {
+    state_ = to_probabilities(e);  // without Markov model (§4.5): the factors themselves
+  }
+  ++step_;
+  EmotionStep out;
+  out.probabilities = state_;
+  out.expressed = static_cast<EmotionClass>(selector_.select(state_));
+  out.step = step_;
+  return out;
+}
+
+}  // namespace conbe::emotion

@@ -1,0 +1,60 @@
+// conbe-emotion: the emotional state transition (§4.3.1) as a process.
+//   in:  factors (Qos::Pipeline)          affective factors e[6] of one frame
+//   out: emotion (Qos::State)             Emotion_{k+1}, the expressed emotion, k+1
+//        emotion/matrix (Qos::State)      the A used for that step (4-30, 4-31), column-major
+// Before the first factors arrive, emotion/matrix holds q (the initial A) and nothing is on emotion.
+#include "conbe/emotion/emotion_config.hpp"
+#include "conbe/emotion/emotion_model.hpp"
+#include "conbe/runtime/node.hpp"
+
+#include <memory>
+#include <string>
+
+namespace {
+
+using conbe_msgs::msg::EmotionState;
+using conbe_msgs::msg::Factors;
+using conbe_msgs::msg::FrameRef;
+using conbe_msgs::msg::TransitionMatrix;
+namespace emo = conbe::emotion;
+
+TransitionMatrix to_message(const emo::EmotionMatrix& a, const FrameRef& frame) {
+  TransitionMatrix m;
+  m.frame(frame);
+  m.rows(static_cast<uint32_t>(emo::EmotionMatrix::kRows));
+  m.cols(static_cast<uint32_t>(emo::EmotionMatrix::kCols));
+  m.column_major(std::vector<double>(a.column_major.begin(), a.column_major.end()));
+  return m;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  conbe::rt::Parameters params;
+  emo::declare_emotion_parameters(params);
+  return conbe::rt::run_component("emotion", params, argc, argv, [](conbe::rt::Node& node) {
+    const emo::EmotionModelConfig config = emo::emotion_model_config(node.params());
+    auto model = std::make_shared<emo::EmotionModel>(config);
+    auto emotion_pub = node.publisher<EmotionState>("emotion", conbe::rt::Qos::State);
+    auto matrix_pub = node.publisher<TransitionMatrix>("emotion/matrix", conbe::rt::Qos::State);
+    matrix_pub.publish(to_message(model->transition(), FrameRef{}));
+
+    node.subscribe<Factors>("factors", conbe::rt::Qos::Pipeline,
+                            [model, emotion_pub, matrix_pub, &node](const Factors& factors) {
+                              emo::EmotionVector e{};
+                              for (std::size_t i = 0; i < emo::kEmotionCount; ++i) e[i] = factors.affective()[i];
+                              const emo::EmotionStep step = model->step(e);
+                              EmotionState out;
+                              out.frame(factors.frame());
+                              for (std::size_t i = 0; i < emo::kEmotionCount; ++i) out.probabilities()[i] = step.probabilities[i];
+                              out.expressed(static_cast<uint8_t>(step.expressed));
+                              out.step(step.step);
+                              matrix_pub.publish(to_message(model->transition(), factors.frame()));
+                              emotion_pub.publish(out);
+                              node.set_value("step", static_cast<double>(step.step));
+                              node.set_value("expressed", std::string(emo::name(step.expressed)));
+                            });
+    node.set_status(conbe::rt::Health::Ok, std::string("running (") + std::string(emo::name(config.mode)) + ", " +
+                                               std::string(emo::name(config.selection)) + ")");
+  });
+}

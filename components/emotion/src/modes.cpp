@@ -1,0 +1,23 @@
+// Names of the small mode enums (expression_mode.hpp, factor_scaling.hpp).
+#include "conbe/emotion/expression_mode.hpp"
+#include "conbe/emotion/factor_scaling.hpp"
+
+namespace conbe::emotion {
+
+std::optional<ExpressionMode> expression_mode_from_name(std::string_view text) {
+  if (text == "markov") return ExpressionMode::Markov;
+  if (text == "direct") return ExpressionMode::Direct;
+  return std::nullopt;
+}
+
+std::string_view name(ExpressionMode mode) { return mode == ExpressionMode::Markov ? "markov" : "direct"; }
+
+std::optional<FactorScaling> factor_scaling_from_name(std::string_view text) {
+  if (text == "none") return FactorScaling::None;
+  if (text == "minmax") return FactorScaling::MinMax;
+  return std::nullopt;
+}
+
+std::string_view name(FactorScaling scaling) { return scaling == FactorScaling::None ? "none" : "minmax"; }
+
+}  // namespace conbe::emotion
