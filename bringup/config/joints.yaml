@@ -14,13 +14,13 @@
 joints:
   # shoulder (Joint 1 yaw about z, Joint 2 pitch), eqs. 3-1, 3-2
   - {name: arm_joint1, min_rad: -1.57, max_rad: 1.57, max_velocity_rad_s: 1.0, home_rad: 0.0}
-  - {name: arm_joint2, min_rad: -1.57, max_rad: 1.20, max_velocity_rad_s: 1.0, home_rad: -0.8}
+  - {name: arm_joint2, min_rad: -1.57, max_rad: 1.20, max_velocity_rad_s: 1.0, home_rad: -1.0}
   # elbow (Joint 3 roll of the upper arm, Joint 4 pitch), eqs. 3-3, 3-4
   - {name: arm_joint3, min_rad: -1.57, max_rad: 1.57, max_velocity_rad_s: 1.0, home_rad: 0.0}
-  - {name: arm_joint4, min_rad: -0.30, max_rad: 2.20, max_velocity_rad_s: 1.0, home_rad: 0.8}
+  - {name: arm_joint4, min_rad: -0.30, max_rad: 2.20, max_velocity_rad_s: 1.0, home_rad: 1.3}
   # wrist (Joint 5 roll of the forearm, Joint 6 pitch), eqs. 3-5, 3-6, 3-9, 3-10
-  - {name: arm_joint5, min_rad: -1.57, max_rad: 1.57, max_velocity_rad_s: 1.5, home_rad: 0.0}
-  - {name: arm_joint6, min_rad: -1.20, max_rad: 1.20, max_velocity_rad_s: 1.5, home_rad: 0.0}
+  - {name: arm_joint5, min_rad: -1.70, max_rad: 1.70, max_velocity_rad_s: 1.5, home_rad: 0.0}
+  - {name: arm_joint6, min_rad: -1.20, max_rad: 1.20, max_velocity_rad_s: 1.5, home_rad: -0.3}
   # hand (Joint 7): the three fingers, 0 = open, max = closed on a ball
   - {name: arm_joint7, min_rad: 0.0, max_rad: 1.00, max_velocity_rad_s: 1.5, home_rad: 0.0}
   # head (§3.1.2): RX-64 yaw (positive turns left), DX-117 pitch (positive looks up)

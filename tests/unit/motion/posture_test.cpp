@@ -18,7 +18,7 @@ cm::PostureConfig make_config() {
   for (int i = 0; i < 6; ++i) c.limits[i] = mc.arm_joints[i];
   return c;
 }
-const cm::ArmAngles kHome{0.0, -0.8, 0.0, 0.8, 0.0, 0.0};
+const cm::ArmAngles kHome{0.0, -1.0, 0.0, 1.3, 0.0, -0.3};
 
 void expect_inside(const cm::PostureSearch& s, const cm::ArmAngles& a) {
   for (int i = 0; i < 6; ++i) {
