@@ -1,0 +1,152 @@
+// The dataset format and generator: determinism, stamps, manifest errors, missing/corrupt frames,
+// unreadable videos, and MJPG round trips against the ground truth.
+
+#include "conbe/dataset/frame_source.hpp"
+#include "conbe/dataset/generator.hpp"
+#include "conbe/dataset/scene_renderer.hpp"
+#include "conbe/runtime/config.hpp"
+#include "conbe/testing/temp_dir.hpp"
+#include "conbe/vision/feature_extractor.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace {
+
+using namespace conbe::dataset;
+
+TEST(Generator, DeterministicInSeed) {
+  ScenarioOptions o;
+  o.noise_sigma = 5.0;
+  const auto a = render_frame(o, "hand", 100), b = render_frame(o, "hand", 100);
+  EXPECT_EQ(cv::norm(a.bgr, b.bgr, cv::NORM_INF), 0.0);
+  o.seed = 2;
+  EXPECT_GT(cv::norm(a.bgr, render_frame(o, "hand", 100).bgr, cv::NORM_INF), 0.0);
+}
+
+TEST(Generator, ScenarioPhases) {
+  ScenarioOptions o;
+  EXPECT_EQ(scene_at(o, 0.0).phase, "search");
+  EXPECT_EQ(scene_at(o, 5.0).phase, "approach");
+  EXPECT_NEAR(scene_at(o, 2.0).hand_object.distance_cm, 50.0, 1e-9);  // enters at 50 cm
+  EXPECT_EQ(scene_at(o, 15.0).phase, "grasped");
+  EXPECT_NEAR(scene_at(o, 15.0).hand_object.distance_cm, o.grasp_distance_cm, 1e-9);
+  o.condition = 2;
+  EXPECT_EQ(scene_at(o, 10.0).phase, "near");
+  EXPECT_EQ(scene_at(o, 13.0).phase, "withdraw");
+  EXPECT_EQ(scene_at(o, 19.0).phase, "gone");
+  EXPECT_FALSE(scene_at(o, 19.0).hand_object.visible);
+  o.condition = 3;
+  EXPECT_THROW(check(o), std::invalid_argument);
+}
+
+TEST(Manifest, StampsAreIntegerNanoseconds) {
+  CameraStream s;
+  s.rate_hz = 30.0;
+  s.start_stamp_ns = 1'000'000'000;
+  EXPECT_EQ(s.stamp_ns(0), 1'000'000'000);
+  EXPECT_EQ(s.stamp_ns(1), 1'033'333'333);
+  EXPECT_EQ(s.stamp_ns(30), 2'000'000'000);
+  EXPECT_EQ(s.stamp_ns(30 * 3600), 3601'000'000'000);
+}
+
+std::string manifest_error(const std::string& text) {
+  conbe::testing::TempDir dir;
+  dir.write("manifest.yaml", text);
+  try {
+    (void)load_manifest(dir.path());
+  } catch (const conbe::rt::ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Manifest, MalformedManifestsGiveClearErrors) {
+  EXPECT_NE(manifest_error("format: conbe-dataset/1\ncameras: [\n").find("manifest.yaml"), std::string::npos);
+  EXPECT_NE(manifest_error("cameras: []\n").find("format"), std::string::npos);
+  EXPECT_NE(manifest_error("format: other/2\ncameras: []\n").find("conbe-dataset/1"), std::string::npos);
+  EXPECT_NE(manifest_error("format: conbe-dataset/1\ncameras: []\n").find("empty dataset"), std::string::npos);
+  EXPECT_NE(manifest_error("format: conbe-dataset/1\n").find("cameras"), std::string::npos);
+  const auto no_rate = manifest_error("format: conbe-dataset/1\ncameras:\n  - name: hand\n    source: hand.avi\n");
+  EXPECT_NE(no_rate.find("rate_hz"), std::string::npos) << no_rate;
+  const auto bad_rate = manifest_error("format: conbe-dataset/1\ncameras:\n  - name: hand\n    rate_hz: fast\n    source: h.avi\n");
+  EXPECT_NE(bad_rate.find("manifest.yaml:4"), std::string::npos) << bad_rate;
+  EXPECT_NE(manifest_error("format: conbe-dataset/1\ncameras:\n  - name: hand\n    rate: 30\n").find("rate"), std::string::npos);
+  EXPECT_NE(manifest_error("").find("manifest"), std::string::npos);
+  conbe::testing::TempDir none;
+  EXPECT_THROW((void)load_manifest(none.path()), conbe::rt::ConfigError);
+}
+
+ScenarioOptions short_scenario(int condition, double seconds) {
+  ScenarioOptions o;
+  o.condition = condition;
+  o.duration_s = seconds;
+  return o;
+}
+
+TEST(FrameSource, MissingAndCorruptFramesAreToldApart) {
+  conbe::testing::TempDir dir;
+  const std::string ds = dir.file("ds");
+  ASSERT_EQ(generate_dataset(short_scenario(1, 6.0 / 30.0), ds, "t", FrameFormat::Png), 6);
+  std::filesystem::remove(ds + "/hand/00002.png");
+  std::ofstream(ds + "/hand/00003.png") << "not a png";
+  const Manifest m = load_manifest(ds);
+  ASSERT_EQ(m.cameras.size(), 2u);
+  const auto& hand = m.cameras[1];
+  ASSERT_EQ(hand.name, "hand");
+  EXPECT_EQ(hand.frames, 6);
+  FrameSource src(m, hand);
+  cv::Mat img;
+  uint64_t seq = 0;
+  std::vector<FrameStatus> got;
+  for (FrameStatus s; (s = src.next(img, seq)) != FrameStatus::End;) got.push_back(s);
+  EXPECT_EQ(got, (std::vector<FrameStatus>{FrameStatus::Ok, FrameStatus::Ok, FrameStatus::Missing, FrameStatus::Corrupt,
+                                           FrameStatus::Ok, FrameStatus::Ok}));
+  src.rewind();
+  EXPECT_EQ(src.next(img, seq), FrameStatus::Ok);
+  EXPECT_EQ(seq, 0u);
+}
+
+TEST(FrameSource, UnreadableVideoIsAClearError) {
+  conbe::testing::TempDir dir;
+  dir.write("hand.avi", std::string(4096, 'x'));
+  dir.write("manifest.yaml", "format: conbe-dataset/1\ncameras:\n  - {name: hand, rate_hz: 30, source: hand.avi}\n");
+  const Manifest m = load_manifest(dir.path());
+  try {
+    FrameSource src(m, m.cameras[0]);
+    FAIL() << "opened a garbage video";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("hand.avi"), std::string::npos) << e.what();
+  }
+  dir.write("manifest.yaml", "format: conbe-dataset/1\ncameras:\n  - {name: hand, rate_hz: 30, source: gone.avi}\n");
+  const Manifest m2 = load_manifest(dir.path());
+  EXPECT_THROW(FrameSource(m2, m2.cameras[0]), std::runtime_error);
+}
+
+TEST(FrameSource, MjpgRoundTripKeepsTheTruth) {
+  conbe::testing::TempDir dir;
+  const std::string ds = dir.file("ds");
+  const auto o = short_scenario(1, 3.0);
+  ASSERT_EQ(generate_dataset(o, ds, "t", FrameFormat::Avi), 90);
+  const Manifest m = load_manifest(ds);
+  const auto truth = read_truth_csv(m.path_of(m.ground_truth));
+  ASSERT_EQ(truth.size(), 180u);
+  FrameSource src(m, m.cameras[1]);
+  conbe::vision::FeatureExtractor fx;
+  cv::Mat img;
+  uint64_t seq = 0;
+  int frames = 0;
+  while (src.next(img, seq) == FrameStatus::Ok) {
+    const auto f = fx.process(img);
+    const auto& t = truth[2 * seq + 1];
+    ASSERT_EQ(t.camera, "hand");
+    ASSERT_EQ(t.seq, seq);
+    EXPECT_NEAR(f.of(conbe::vision::ColorClass::Green).ratio, t.classes[2].ratio, 0.02) << seq;
+    ++frames;
+  }
+  EXPECT_EQ(frames, 90);
+}
+
+}  // namespace
