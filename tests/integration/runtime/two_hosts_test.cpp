@@ -1,0 +1,126 @@
+// Two hosts: a component in one network namespace and conbe-monitor in another, joined by a veth
+// pair, see each other (a) with default multicast discovery and (b) with multicast blocked, through
+// initial peers and through a discovery server. Shared memory is off so that data crosses the link.
+// Needs root (ip netns); the namespaces and addresses exist only during the test.
+#include "conbe/testing/process.hpp"
+#include "conbe/testing/temp_dir.hpp"
+
+#include <unistd.h>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <thread>
+
+using namespace std::chrono_literals;
+using conbe::testing::bin;
+using conbe::testing::Process;
+using ::testing::HasSubstr;
+
+namespace {
+
+void sh(const std::string& command) {
+  if (std::system(command.c_str()) != 0) throw std::runtime_error("failed: " + command);
+}
+
+/// Two namespaces "robot" and "laptop" joined by a veth pair, 10.77.N.1 and 10.77.N.2.
+class TwoHosts {
+ public:
+  explicit TwoHosts(bool multicast) {
+    const std::string id = std::to_string(getpid() % 100000);
+    subnet_ = std::to_string(getpid() % 250);
+    robot_ = "conbe-robot-" + id;
+    laptop_ = "conbe-laptop-" + id;
+    sh("ip netns add " + robot_ + " && ip netns add " + laptop_);
+    sh("ip link add cr" + id + " netns " + robot_ + " type veth peer name cl" + id + " netns " + laptop_);
+    setup(robot_, "cr" + id, robot_ip(), multicast);
+    setup(laptop_, "cl" + id, laptop_ip(), multicast);
+  }
+  ~TwoHosts() {
+    std::system(("ip netns del " + robot_ + " 2>/dev/null; ip netns del " + laptop_ + " 2>/dev/null").c_str());
+  }
+  std::string robot_ip() const { return "10.77." + subnet_ + ".1"; }
+  std::string laptop_ip() const { return "10.77." + subnet_ + ".2"; }
+  std::vector<std::string> on_robot(std::vector<std::string> argv) const { return in(robot_, std::move(argv)); }
+  std::vector<std::string> on_laptop(std::vector<std::string> argv) const { return in(laptop_, std::move(argv)); }
+
+ private:
+  static std::vector<std::string> in(const std::string& ns, std::vector<std::string> argv) {
+    argv.insert(argv.begin(), {"/usr/sbin/ip", "netns", "exec", ns});
+    return argv;
+  }
+  static void setup(const std::string& ns, const std::string& dev, const std::string& ip, bool multicast) {
+    const std::string x = "ip netns exec " + ns + " ";
+    sh(x + "ip link set lo up");
+    sh(x + "ip addr add " + ip + "/24 dev " + dev);
+    sh(x + "ip link set " + dev + " up");
+    if (multicast) {
+      sh(x + "ip route add 224.0.0.0/4 dev " + dev);
+    } else {
+      // No multicast route, the link's multicast flag off, and any multicast datagram dropped.
+      sh(x + "ip link set " + dev + " multicast off");
+      sh(x + "iptables -A OUTPUT -d 224.0.0.0/4 -j DROP");
+      sh(x + "iptables -A INPUT -d 224.0.0.0/4 -j DROP");
+    }
+  }
+  std::string subnet_, robot_, laptop_;
+};
+
+class TwoHostsTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (geteuid() != 0) GTEST_SKIP() << "network namespaces need root";
+  }
+  std::string dds(const std::string& name, const std::string& yaml) {
+    return dir_.write(name, "shared_memory: false\n" + yaml);
+  }
+  /// conbe-monitor on the laptop lists the talker with the robot's host and echoes its topic.
+  void expect_monitor_sees_talker(const TwoHosts& hosts, const std::string& laptop_dds) {
+    Process list(hosts.on_laptop({bin("conbe-monitor"), "--dds", laptop_dds, "list", "--wait", "5"}));
+    ASSERT_EQ(list.wait(60s), 0) << list.output();
+    EXPECT_THAT(list.output(), HasSubstr("/conbe/emotion  [conbe_msgs::msg::dds_::EmotionState_]"));
+    EXPECT_THAT(list.output(), HasSubstr("publisher   talker @ "));
+    EXPECT_THAT(list.output(), HasSubstr("/diagnostics"));
+    Process echo(hosts.on_laptop({bin("conbe-monitor"), "--dds", laptop_dds, "echo", "emotion", "--json", "--count",
+                                  "3", "--wait", "20"}));
+    ASSERT_EQ(echo.wait(60s), 0) << echo.output();
+    EXPECT_THAT(echo.output(), HasSubstr("\"probabilities\":[1.0,0.0,0.0,0.0,0.0,0.0]"));
+  }
+  conbe::testing::TempDir dir_;
+};
+
+}  // namespace
+
+TEST_F(TwoHostsTest, DefaultMulticastDiscovery) {
+  TwoHosts hosts(true);
+  const std::string cfg = dds("multicast.yaml", "discovery: multicast\n");
+  Process talker(hosts.on_robot({bin("conbe-test-talker"), "--dds", cfg}));
+  expect_monitor_sees_talker(hosts, cfg);
+}
+
+TEST_F(TwoHostsTest, InitialPeersWhenMulticastIsBlocked) {
+  TwoHosts hosts(false);
+  // Control: with multicast blocked, default discovery finds nothing.
+  const std::string multicast = dds("multicast.yaml", "discovery: multicast\n");
+  {
+    Process talker(hosts.on_robot({bin("conbe-test-talker"), "--dds", multicast}));
+    Process list(hosts.on_laptop({bin("conbe-monitor"), "--dds", multicast, "list", "--wait", "4"}));
+    ASSERT_EQ(list.wait(60s), 0) << list.output();
+    EXPECT_THAT(list.output(), ::testing::Not(HasSubstr("talker")));
+  }
+  Process talker(hosts.on_robot(
+      {bin("conbe-test-talker"), "--dds", dds("robot.yaml", "discovery: peers\npeers: [" + hosts.laptop_ip() + "]\n")}));
+  expect_monitor_sees_talker(hosts, dds("laptop.yaml", "discovery: peers\npeers: [" + hosts.robot_ip() + "]\n"));
+}
+
+TEST_F(TwoHostsTest, DiscoveryServerWhenMulticastIsBlocked) {
+  TwoHosts hosts(false);
+  Process server(hosts.on_robot({"/usr/bin/fast-discovery-server", "-i", "0", "-l", hosts.robot_ip(), "-p", "11811"}));
+  const std::string cfg = dds("server.yaml", "discovery: server\nserver: " + hosts.robot_ip() + ":11811\n");
+  Process talker(hosts.on_robot({bin("conbe-test-talker"), "--dds", cfg}));
+  expect_monitor_sees_talker(hosts, cfg);
+  talker.stop();
+  server.signal(SIGINT);  // the server's own orderly stop (SIGTERM would leak its SHM segment)
+  server.wait(10s);
+}
