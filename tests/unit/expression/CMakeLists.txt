@@ -1,8 +1,8 @@
 # Unit tests of the expression libraries (emotion, behavior, report).
 conbe_add_gtest(expression_unit_tests
   SOURCES stochastic_property_test.cpp weather_example_test.cpp sampling_test.cpp emotion_model_test.cpp
-          behavior_model_test.cpp
-  LIBS conbe_behavior conbe_emotion
+          behavior_model_test.cpp timeline_test.cpp classes_agree_test.cpp
+  LIBS conbe_report conbe_behavior conbe_emotion conbe_classes
   LABELS unit)
 
 conbe_add_gtest(expression_config_tests

@@ -1,0 +1,6 @@
+# conbe-report: runs the chain on a dataset in lockstep and draws the expression timeline
+# (thesis Figs. 4-37, 4-42). conbe_report: the pure part (timeline rows, CSV, stats, the picture).
+add_library(conbe_report STATIC src/timeline_csv.cpp src/timeline_assembler.cpp src/timeline_stats.cpp
+                                src/timeline_plot.cpp)
+target_include_directories(conbe_report PUBLIC include)
+target_link_libraries(conbe_report PUBLIC conbe_behavior conbe_emotion opencv_core opencv_imgproc)
