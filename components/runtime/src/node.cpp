@@ -151,11 +151,11 @@ class Executor {
 
 class ReaderListener : public dds::DataReaderListener {
  public:
-  ReaderListener(Executor& executor, size_t source) : executor_(executor), source_(source) {}
-  void on_data_available(dds::DataReader*) override { executor_.notify_ready(source_); }
+  ReaderListener(std::function<void(size_t)> on_ready, size_t source) : on_ready_(std::move(on_ready)), source_(source) {}
+  void on_data_available(dds::DataReader*) override { on_ready_(source_); }
 
  private:
-  Executor& executor_;
+  std::function<void(size_t)> on_ready_;
   size_t source_;
 };
 
@@ -374,7 +374,7 @@ class NodeImpl {
     entry->sample = type.make_sample();
     entry->callback = std::move(cb);
     const size_t source = executor_.add_source();
-    entry->listener = std::make_unique<ReaderListener>(executor_, source);
+    entry->listener = std::make_unique<ReaderListener>([this](size_t s) { on_ready(s); }, source);
     std::lock_guard lock(mutex_);
     readers_.push_back(std::move(entry));
     ReaderEntry& e = *readers_.back();
@@ -384,13 +384,33 @@ class NodeImpl {
     executor_.notify_ready(source);
   }
 
+  /// New samples: once spin() runs, they are taken at once on the DDS thread that announced them
+  /// (saving a thread hop per message), one callback at a time under callback_mutex_. Before
+  /// spin(), or when this thread is already inside a callback (a local write delivered
+  /// synchronously), the spin thread takes them instead.
+  void on_ready(size_t source) {
+    if (!spinning_.load() || callback_owner_.load() == std::this_thread::get_id()) {
+      executor_.notify_ready(source);
+      return;
+    }
+    std::lock_guard lock(callback_mutex_);
+    callback_owner_ = std::this_thread::get_id();
+    drain(source);
+    callback_owner_ = std::thread::id();
+  }
+
   int spin() {
     std::vector<size_t> sources;
     std::vector<std::function<void()>*> due;
+    spinning_ = true;
     while (executor_.next(sources, due)) {
+      std::lock_guard lock(callback_mutex_);
+      callback_owner_ = std::this_thread::get_id();
       for (auto* cb : due) (*cb)();
       for (size_t s : sources) drain(s);
+      callback_owner_ = std::thread::id();
     }
+    spinning_ = false;
     return executor_.exit_code();
   }
 
@@ -455,6 +475,9 @@ class NodeImpl {
   std::map<std::string, std::string> values_;
 
   Executor executor_;
+  std::atomic<bool> spinning_{false};
+  std::mutex callback_mutex_;  // callbacks run one at a time
+  std::atomic<std::thread::id> callback_owner_{};
   DiscoveryListener discovery_;
   std::vector<std::shared_ptr<WriterImpl>> writers_;
   std::vector<std::unique_ptr<ReaderEntry>> readers_;

@@ -12,9 +12,10 @@
 //   }
 //
 // Command line of every component:  [--params FILE] [--dds FILE] [name:=value ...] [--help]
-// One participant per process. Callbacks (subscriptions and timers) run one at a time on the thread
-// that calls spin(), in arrival order, so component code needs no locks. SIGINT/SIGTERM end spin();
-// the destructor deletes every DDS entity.
+// One participant per process. Callbacks (subscriptions and timers) run one at a time, in arrival
+// order per topic, while spin() runs, so component code needs no locks. (A subscription's callback
+// may run on the DDS thread that received the sample, to save a thread hop; never two at once.)
+// SIGINT/SIGTERM end spin(); the destructor deletes every DDS entity.
 
 #include "conbe/runtime/dds_config.hpp"
 #include "conbe/runtime/log.hpp"

@@ -1,0 +1,44 @@
+// conbe-bench-replay: lockstep replay throughput through conbe-dopamine and conbe-motivation, as real
+// processes on this host, in frames per second (all cameras' frames, and hand frames through the
+// whole pipeline). Usage: conbe-bench-replay [seconds of dataset, default 20] [window, default 8]
+
+#include "conbe/dataset/generator.hpp"
+#include "conbe/testing/process.hpp"
+#include "conbe/testing/temp_dir.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <regex>
+#include <thread>
+
+using namespace std::chrono_literals;
+
+int main(int argc, char** argv) {
+  const double seconds = argc > 1 ? std::atof(argv[1]) : 20.0;
+  const std::string window = argc > 2 ? argv[2] : "8";
+  conbe::testing::TempDir dir;
+  conbe::dataset::ScenarioOptions o;
+  o.duration_s = seconds;
+  const long frames = conbe::dataset::generate_dataset(o, dir.file("ds"), "bench", conbe::dataset::FrameFormat::Avi);
+  conbe::testing::Process dopamine({conbe::testing::bin("conbe-dopamine")});
+  conbe::testing::Process motivation({conbe::testing::bin("conbe-motivation")});
+  std::this_thread::sleep_for(1s);
+  conbe::testing::Process replay({conbe::testing::bin("conbe-replay"), "dataset:=" + dir.file("ds"), "mode:=lockstep",
+                                  "window:=" + window, "progress:=false"});
+  if (!replay.wait_for_output("playing", 60s)) {
+    std::fprintf(stderr, "replay did not start:\n%s\n", replay.output().c_str());
+    return 1;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto code = replay.wait(600s);
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (code != 0) {
+    std::fprintf(stderr, "replay failed:\n%s\n", replay.output().c_str());
+    return 1;
+  }
+  std::printf("conbe-bench-replay: lockstep, window %s, %ld frames per camera (2 cameras, 640x480 MJPG)\n", window.c_str(), frames);
+  std::printf("  wall time %.2f s: %.1f frames/s published (head + hand), %.1f hand frames/s through dopamine and motivation\n",
+              wall_s, 2.0 * frames / wall_s, frames / wall_s);
+  std::printf("  = %.1f x real time\n", seconds / wall_s);
+  return 0;
+}

@@ -1,0 +1,237 @@
+// conbe-bench-pingpong: round trip between two processes through the component runtime, beside a
+// raw Fast DDS ping-pong (same type, same QoS) in the same run; and the RSS of an idle component.
+//   conbe-bench-pingpong [SAMPLES]        (default 10000)
+// The pong side is this same executable started as a child ("pong-runtime" / "pong-raw").
+#include "conbe/runtime/node.hpp"
+
+#include <MotivationPubSubTypes.h>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <condition_variable>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace fdds = eprosima::fastdds::dds;
+using Clock = std::chrono::steady_clock;
+using conbe_msgs::msg::Motivation;
+
+namespace {
+
+/// Waits for the answer to one ping.
+class Mailbox {
+ public:
+  void deliver(uint64_t seq) {
+    {
+      std::lock_guard lock(mutex_);
+      last_ = seq;
+    }
+    cv_.notify_one();
+  }
+  bool wait_for(uint64_t seq) {
+    std::unique_lock lock(mutex_);
+    return cv_.wait_for(lock, std::chrono::seconds(5), [&] { return last_ == seq; });
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  uint64_t last_ = UINT64_MAX;
+};
+
+struct Percentiles {
+  double median_us, p99_us;
+};
+
+Percentiles summarise(std::vector<double> us) {
+  std::sort(us.begin(), us.end());
+  return {us[us.size() / 2], us[static_cast<size_t>(static_cast<double>(us.size()) * 0.99)]};
+}
+
+// ---- through the runtime ----------------------------------------------------------------------
+
+int runtime_pong(int argc, char** argv) {
+  conbe::rt::Parameters params;
+  return conbe::rt::run_component("pong", params, argc, argv, [](conbe::rt::Node& node) {
+    auto pub = node.publisher<Motivation>("bench/pong", conbe::rt::Qos::Pipeline);
+    node.subscribe<Motivation>("bench/ping", conbe::rt::Qos::Pipeline, [pub](const Motivation& m) { pub.publish(m); });
+  });
+}
+
+std::vector<double> runtime_ping(int samples) {
+  conbe::rt::NodeOptions options;
+  options.install_signal_handlers = false;
+  char name[] = "ping";
+  char* argv[] = {name, nullptr};
+  conbe::rt::Node node("ping", conbe::rt::Parameters{}, 1, argv, options);
+  auto pub = node.publisher<Motivation>("bench/ping", conbe::rt::Qos::Pipeline);
+  Mailbox box;
+  node.subscribe<Motivation>("bench/pong", conbe::rt::Qos::Pipeline, [&box](const Motivation& m) { box.deliver(m.frame().seq()); });
+  std::thread spinner([&node] { node.spin(); });
+  std::vector<double> rtt_us;
+  // Warm up until the pong answers, then measure.
+  Motivation m;
+  for (uint64_t seq = 0; rtt_us.size() < static_cast<size_t>(samples); ++seq) {
+    m.frame().seq(seq);
+    const auto start = Clock::now();
+    pub.publish(m);
+    if (!box.wait_for(seq)) continue;
+    if (seq >= 200) rtt_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - start).count());
+  }
+  node.shutdown();
+  spinner.join();
+  return rtt_us;
+}
+
+// ---- raw Fast DDS ------------------------------------------------------------------------------
+
+struct RawEndpoints {
+  fdds::DomainParticipant* participant = nullptr;
+  fdds::DataWriter* writer = nullptr;
+  fdds::DataReader* reader = nullptr;
+};
+
+template <class EntityQos> void bench_qos(EntityQos& q) {
+  q.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
+  q.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
+  q.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
+  q.history().depth = 32;
+}
+
+RawEndpoints raw_endpoints(const char* out_topic, const char* in_topic, fdds::DataReaderListener* listener) {
+  const int domain = std::getenv("ROS_DOMAIN_ID") ? std::atoi(std::getenv("ROS_DOMAIN_ID")) : 0;
+  RawEndpoints e;
+  e.participant = fdds::DomainParticipantFactory::get_instance()->create_participant(domain, fdds::PARTICIPANT_QOS_DEFAULT);
+  fdds::TypeSupport type;
+  static_cast<std::shared_ptr<fdds::TopicDataType>&>(type) = std::make_shared<conbe_msgs::msg::MotivationPubSubType>();
+  type.register_type(e.participant);
+  auto* out = e.participant->create_topic(out_topic, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+  auto* in = e.participant->create_topic(in_topic, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+  fdds::DataWriterQos wq = fdds::DATAWRITER_QOS_DEFAULT;
+  bench_qos(wq);
+  fdds::DataReaderQos rq = fdds::DATAREADER_QOS_DEFAULT;
+  bench_qos(rq);
+  e.writer = e.participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT)->create_datawriter(out, wq);
+  e.reader = e.participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT)->create_datareader(in, rq, listener);
+  return e;
+}
+
+void delete_all(RawEndpoints& e) {
+  e.participant->delete_contained_entities();
+  fdds::DomainParticipantFactory::get_instance()->delete_participant(e.participant);
+}
+
+class RawListener : public fdds::DataReaderListener {
+ public:
+  explicit RawListener(std::function<void(Motivation&)> on_sample) : on_sample_(std::move(on_sample)) {}
+  void on_data_available(fdds::DataReader* reader) override {
+    fdds::SampleInfo info;
+    while (reader->take_next_sample(&sample_, &info) == ReturnCode_t::RETCODE_OK)
+      if (info.valid_data) on_sample_(sample_);
+  }
+
+ private:
+  Motivation sample_;
+  std::function<void(Motivation&)> on_sample_;
+};
+
+int raw_pong() {
+  fdds::DataWriter* writer = nullptr;
+  RawListener listener([&writer](Motivation& m) { writer->write(&m); });
+  RawEndpoints e = raw_endpoints("rt/bench/raw_pong", "rt/bench/raw_ping", &listener);
+  writer = e.writer;
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGTERM);
+  int sig = 0;
+  sigwait(&set, &sig);
+  delete_all(e);
+  return 0;
+}
+
+std::vector<double> raw_ping(int samples) {
+  Mailbox box;
+  RawListener listener([&box](Motivation& m) { box.deliver(m.frame().seq()); });
+  RawEndpoints e = raw_endpoints("rt/bench/raw_ping", "rt/bench/raw_pong", &listener);
+  std::vector<double> rtt_us;
+  Motivation m;
+  for (uint64_t seq = 0; rtt_us.size() < static_cast<size_t>(samples); ++seq) {
+    m.frame().seq(seq);
+    const auto start = Clock::now();
+    e.writer->write(&m);
+    if (!box.wait_for(seq)) continue;
+    if (seq >= 200) rtt_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - start).count());
+  }
+  delete_all(e);
+  return rtt_us;
+}
+
+pid_t spawn_self(const char* self, const char* mode, bool block_term) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    if (block_term) {
+      sigset_t set;
+      sigemptyset(&set);
+      sigaddset(&set, SIGTERM);
+      sigprocmask(SIG_BLOCK, &set, nullptr);
+    }
+    execl(self, self, mode, nullptr);
+    _exit(127);
+  }
+  return pid;
+}
+
+void stop(pid_t pid) {
+  kill(pid, SIGTERM);
+  waitpid(pid, nullptr, 0);
+}
+
+long rss_kb(pid_t pid) {
+  std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+  for (std::string line; std::getline(status, line);)
+    if (line.rfind("VmRSS:", 0) == 0) return std::atol(line.c_str() + 6);
+  return -1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "pong-runtime") return runtime_pong(1, argv);
+  if (argc > 1 && std::string(argv[1]) == "pong-raw") return raw_pong();
+  const int samples = argc > 1 ? std::atoi(argv[1]) : 10000;
+  if (!std::getenv("ROS_DOMAIN_ID")) setenv("ROS_DOMAIN_ID", std::to_string(100 + getpid() % 100).c_str(), 1);
+  const std::string self = std::filesystem::canonical("/proc/self/exe").string();
+
+  const pid_t raw = spawn_self(self.c_str(), "pong-raw", true);
+  const Percentiles r = summarise(raw_ping(samples));
+  stop(raw);
+
+  const pid_t runtime = spawn_self(self.c_str(), "pong-runtime", false);
+  const Percentiles c = summarise(runtime_ping(samples));
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  const long idle_rss_kb = rss_kb(runtime);  // the pong component, idle now
+  stop(runtime);
+
+  std::printf("ping-pong round trip, %d samples, reliable, same host\n", samples);
+  std::printf("  raw Fast DDS     median %7.1f us   p99 %7.1f us\n", r.median_us, r.p99_us);
+  std::printf("  conbe runtime    median %7.1f us   p99 %7.1f us   (overhead median %+.1f %%, p99 %+.1f %%)\n",
+              c.median_us, c.p99_us, 100.0 * (c.median_us / r.median_us - 1.0), 100.0 * (c.p99_us / r.p99_us - 1.0));
+  std::printf("idle component RSS: %.1f MB\n", static_cast<double>(idle_rss_kb) / 1024.0);
+  return 0;
+}
