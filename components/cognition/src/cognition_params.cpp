@@ -101,10 +101,19 @@ PatternSet load_emotion_patterns(const CognitionSettings& s) {
 }
 
 Cognition make_cognition(const CognitionSettings& s) {
-  if (!s.behavior_map_file.empty()) {
-    return Cognition(som::load_map(s.behavior_map_file), som::load_map(s.emotion_map_file), s.similarity_width);
+  // A bad pattern or map file is a configuration error (exit 2), its message naming file and line.
+  try {
+    if (!s.behavior_map_file.empty()) {
+      return Cognition(som::load_map(s.behavior_map_file), som::load_map(s.emotion_map_file), s.similarity_width);
+    }
+    return Cognition::train(load_behavior_patterns(s), load_emotion_patterns(s), s.map, s.similarity_width);
+  } catch (const PatternError& e) {
+    throw rt::ConfigError(e.what());
+  } catch (const som::MapFileError& e) {
+    throw rt::ConfigError(e.what());
+  } catch (const std::invalid_argument& e) {
+    throw rt::ConfigError(std::string("cognition maps: ") + e.what());
   }
-  return Cognition::train(load_behavior_patterns(s), load_emotion_patterns(s), s.map, s.similarity_width);
 }
 
 }  // namespace conbe::cognition
