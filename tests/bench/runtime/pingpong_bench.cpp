@@ -202,10 +202,12 @@ void stop(pid_t pid) {
   waitpid(pid, nullptr, 0);
 }
 
-long rss_kb(pid_t pid) {
-  std::ifstream status("/proc/" + std::to_string(pid) + "/status");
-  for (std::string line; std::getline(status, line);)
-    if (line.rfind("VmRSS:", 0) == 0) return std::atol(line.c_str() + 6);
+/// A field of /proc/PID/smaps_rollup in kB: Rss (all resident pages), Pss (shared pages divided
+/// among the processes that map them), Anonymous (the process's own heap and stacks).
+long memory_kb(pid_t pid, const std::string& field) {
+  std::ifstream rollup("/proc/" + std::to_string(pid) + "/smaps_rollup");
+  for (std::string line; std::getline(rollup, line);)
+    if (line.rfind(field + ":", 0) == 0) return std::atol(line.c_str() + field.size() + 1);
   return -1;
 }
 
@@ -225,13 +227,17 @@ int main(int argc, char** argv) {
   const pid_t runtime = spawn_self(self.c_str(), "pong-runtime", false);
   const Percentiles c = summarise(runtime_ping(samples));
   std::this_thread::sleep_for(std::chrono::seconds(2));
-  const long idle_rss_kb = rss_kb(runtime);  // the pong component, idle now
+  // The pong component, idle now.
+  const long rss_kb = memory_kb(runtime, "Rss"), pss_kb = memory_kb(runtime, "Pss"),
+             anon_kb = memory_kb(runtime, "Anonymous");
   stop(runtime);
 
   std::printf("ping-pong round trip, %d samples, reliable, same host\n", samples);
   std::printf("  raw Fast DDS     median %7.1f us   p99 %7.1f us\n", r.median_us, r.p99_us);
   std::printf("  conbe runtime    median %7.1f us   p99 %7.1f us   (overhead median %+.1f %%, p99 %+.1f %%)\n",
               c.median_us, c.p99_us, 100.0 * (c.median_us / r.median_us - 1.0), 100.0 * (c.p99_us / r.p99_us - 1.0));
-  std::printf("idle component RSS: %.1f MB\n", static_cast<double>(idle_rss_kb) / 1024.0);
+  std::printf("idle component: RSS %.1f MB, PSS %.1f MB, anonymous %.1f MB (the rest of RSS is shared library pages)\n",
+              static_cast<double>(rss_kb) / 1024.0, static_cast<double>(pss_kb) / 1024.0,
+              static_cast<double>(anon_kb) / 1024.0);
   return 0;
 }
