@@ -7,7 +7,10 @@ add_library(conbe_hw_dynamixel STATIC
   src/servo_model.cpp
   src/serial_port.cpp
   src/custom_baud.cpp
-  src/bus.cpp)
+  src/bus.cpp
+  src/bus_config.cpp
+  src/latency_stats.cpp
+  src/driver.cpp)
 target_include_directories(conbe_hw_dynamixel PUBLIC include)
 target_link_libraries(conbe_hw_dynamixel PUBLIC yaml-cpp Threads::Threads)
 
@@ -44,7 +47,7 @@ set(CONBE_FUZZ_STATUS_PARSER ${CONBE_FUZZ_STATUS_PARSER} PARENT_SCOPE)
 
 add_subdirectory(sim)
 
-if(TARGET conbe_runtime)
+if(TARGET conbe_runtime AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/main.cpp)
   add_executable(conbe-hw-dynamixel src/main.cpp)
   target_link_libraries(conbe-hw-dynamixel PRIVATE conbe_hw_dynamixel conbe_runtime)
 endif()

@@ -84,6 +84,8 @@ class Bus {
   [[nodiscard]] const ServoCounters& counters(uint8_t id) const { return servo(id).counters; }
   [[nodiscard]] const BusTotals& totals() const { return totals_; }
   [[nodiscard]] const BusOptions& options() const { return options_; }
+  /// Start-up is not time-critical: it may use a wider margin than the cycle.
+  void set_timeout_margin_s(double margin_s) { options_.timeout_margin_s = margin_s; }
   [[nodiscard]] const ParserCounters& parser_counters() const { return parser_.counters(); }
   [[nodiscard]] Transport& transport() { return transport_; }
 

@@ -1,0 +1,218 @@
+#pragma once
+// The bus component's logic, in the shape of a ros2_control SystemInterface (style.md):
+//   configure()  ping every id, check its model number, read its angle limits and status return
+//                level, set its return delay;
+//   activate()   torque on softly: the first goal is the present position;
+//   cycle()      SYNC_WRITE the clamped goals, READ present states round-robin (a target that arrives
+//                meanwhile goes out in the next free slot, before the next READ), watchdog, faults;
+//   deactivate() torque off every servo (after an optional park).
+// Time comes in as arguments (steady clock for deadlines, a wall-clock function for latency stamps),
+// so tests drive it; set_targets() may be called from another thread than cycle().
+//
+// Safety, in order: a target with a NaN/inf is refused whole; every position is clamped to the
+// intersection of joints.yaml, the bus config's own limits and the servo's angle-limit registers,
+// then to 0..1023 ticks; speeds to the joint's maximum; torque ratios to the servo's ceiling.
+// Overheating/overload -> that servo's torque off (it stays off). Checksum/instruction errors -> the
+// bus retries a bounded number of times. Timeouts are counted; after `vanish_after_timeouts` in a
+// row a servo is reported gone, its joint held (its goal frozen) while the rest go on, and it is
+// probed only every `vanished_probe_period` cycles until it answers again.
+
+#include "conbe/hw_dynamixel/bus.hpp"
+#include "conbe/hw_dynamixel/bus_config.hpp"
+#include "conbe/hw_dynamixel/latency_stats.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace conbe::hw {
+
+enum class WatchdogAction : uint8_t { Hold, TorqueOff };
+enum class ShutdownAction : uint8_t { TorqueOff, ParkThenTorqueOff };
+
+struct DriverOptions {
+  std::optional<double> return_delay_s = 0.0;  // written at configure(); nullopt keeps the servo's
+  double watchdog_timeout_s = 1.0;             // no target for a joint this long -> watchdog_action
+  WatchdogAction watchdog_action = WatchdogAction::Hold;
+  int vanish_after_timeouts = 5;
+  int vanished_probe_period = 20;   // cycles between two READs of a vanished servo
+  size_t reads_per_cycle = 0;       // 0: every servo each cycle
+  int ping_attempts = 3;
+  double startup_margin_s = 0.05;   // reply-deadline margin during configure/activate/deactivate
+  double park_tolerance_rad = 0.05;
+  double park_timeout_s = 5.0;
+};
+
+/// A target for a set of joints, as it came from one JointTargets message.
+struct TargetCommand {
+  std::vector<std::string> names;
+  std::vector<double> position_rad;
+  std::vector<double> velocity_rad_s;      // empty: each joint's maximum; 0: the slowest speed
+  std::vector<double> torque_limit_ratio;  // empty: each servo's ceiling
+  uint64_t frame_seq = 0;
+  int64_t source_publish_time_ns = 0;
+};
+
+enum class TargetResult : uint8_t {
+  Accepted,
+  Clamped,          // accepted, at least one value was clamped to a limit
+  RejectedNotFinite,
+  RejectedUnknownJoint,
+  RejectedSizes,    // names/positions/velocities/torques of different lengths, or empty
+  RejectedNegative, // a negative speed or torque ratio
+  NotActive,        // before activate() or after deactivate()
+};
+[[nodiscard]] const char* to_string(TargetResult r);
+[[nodiscard]] constexpr bool accepted(TargetResult r) {
+  return r == TargetResult::Accepted || r == TargetResult::Clamped;
+}
+
+enum class StartResult : uint8_t { Ok, NoReply, WrongModel, BadLimits, BusError };
+[[nodiscard]] const char* to_string(StartResult r);
+
+enum class CycleResult : uint8_t { Ok, Degraded /* a servo vanished or faulted */, IoError };
+
+/// Why a servo's torque is off.
+enum class TorqueOffReason : uint8_t { None, NotActive, Watchdog, Overheating, Overload, Shutdown };
+[[nodiscard]] const char* to_string(TorqueOffReason r);
+
+/// What the driver knows of one joint (SI, joint space).
+struct JointReading {
+  std::string name;
+  uint8_t id = 0;
+  uint16_t model_number = 0;
+  bool have_state = false;     // at least one READ succeeded
+  double position_rad = 0.0;
+  double velocity_rad_s = 0.0;
+  double load_ratio = 0.0;
+  double voltage_v = 0.0;
+  double temperature_c = 0.0;
+  uint8_t error_bits = 0;
+  bool torque_enabled = false;
+  TorqueOffReason torque_off_reason = TorqueOffReason::NotActive;
+  bool responding = true;
+  double goal_rad = 0.0;       // what the bus was last told (after clamping)
+  uint16_t goal_ticks = 0;
+  double min_rad = 0.0, max_rad = 0.0;  // effective limits
+  ServoCounters counters;
+};
+
+struct DriverStats {
+  uint64_t cycles = 0;
+  uint64_t sync_writes = 0;
+  uint64_t targets_accepted = 0;
+  uint64_t targets_rejected = 0;
+  uint64_t targets_clamped = 0;
+  uint64_t watchdog_trips = 0;
+  uint64_t faults_torque_off = 0;
+  uint64_t vanish_events = 0;
+  double last_cycle_s = 0.0;
+};
+
+class Driver {
+ public:
+  Driver(Bus& bus, std::vector<ServoConfig> servos, std::map<std::string, JointLimits> limits,
+         DriverOptions options, std::function<int64_t()> wall_clock_ns);
+
+  /// Start-up checks. On failure, `message` says which servo and why (tests match it).
+  [[nodiscard]] StartResult configure(std::string& message);
+  /// Goal := present position, then torque on. `now` starts every joint's watchdog.
+  [[nodiscard]] StartResult activate(Clock::time_point now, std::string& message);
+  /// Thread-safe. Validates and clamps, then queues for the next free bus slot.
+  [[nodiscard]] TargetResult set_targets(const TargetCommand& cmd, Clock::time_point now);
+  /// One cycle (1 SYNC_WRITE + the READs), at the caller's fixed rate.
+  [[nodiscard]] CycleResult cycle(Clock::time_point now);
+  /// Moves every responding joint to its home (joints.yaml home_rad) and waits (bounded).
+  [[nodiscard]] bool park(Clock::time_point now);
+  /// Torque off every servo; returns how many confirmed it (a READ of the register, or the write's
+  /// status). Called at shutdown.
+  [[nodiscard]] size_t deactivate();
+
+  [[nodiscard]] std::vector<JointReading> readings() const;
+  [[nodiscard]] DriverStats stats() const;
+  [[nodiscard]] const LatencyStats& latency() const { return latency_; }
+  /// Things worth a log line (vanished, faults, watchdog), oldest first; drained by the caller.
+  [[nodiscard]] std::vector<std::string> take_events();
+  /// Called (on the cycle's thread) for every goal write that carried a new target.
+  void on_latency_sample(std::function<void(const LatencySample&)> callback) { latency_cb_ = std::move(callback); }
+  [[nodiscard]] size_t joint_count() const { return joints_.size(); }
+
+ private:
+  struct Goal {
+    uint16_t position_ticks = 512;
+    uint16_t speed_units = 1;
+    uint16_t torque_units = 1023;
+  };
+  struct Joint {
+    ServoConfig cfg;
+    JointLimits limits;      // effective, joint space
+    uint16_t min_ticks = 0, max_ticks = 1023;
+    Goal goal;
+    bool torque_on = false;
+    TorqueOffReason off_reason = TorqueOffReason::NotActive;
+    bool needs_torque_on = false;
+    bool responding = true;
+    int consecutive_timeouts = 0;
+    int probe_countdown = 0;
+    Clock::time_point last_target{};
+    bool watchdog_tripped = false;
+    JointReading reading;
+  };
+  struct Pending {
+    bool valid = false;
+    Goal goal;
+  };
+
+  [[nodiscard]] double servo_to_joint_rad(const Joint& j, uint16_t ticks) const;
+  [[nodiscard]] uint16_t joint_to_ticks(const Joint& j, double joint_rad) const;
+  void apply_pending(Clock::time_point now, bool& carried_new_target);
+  [[nodiscard]] TxResult write_goals(bool carried_new_target);
+  void check_watchdog(Clock::time_point now);
+  [[nodiscard]] TxResult read_state(Joint& j);
+  void torque_off(Joint& j, TorqueOffReason why);
+  [[nodiscard]] bool torque_on(Joint& j);
+  void event(const std::string& text);
+  [[nodiscard]] Joint* find_joint(const std::string& name);
+  void refresh_reading(Joint& j);
+  /// Widens the bus's reply margin for the lifetime of the guard.
+  class WideMargin {
+   public:
+    WideMargin(Bus& bus, double margin_s) : bus_(bus), saved_(bus.options().timeout_margin_s) {
+      bus_.set_timeout_margin_s(std::max(saved_, margin_s));
+    }
+    ~WideMargin() { bus_.set_timeout_margin_s(saved_); }
+    WideMargin(const WideMargin&) = delete;
+    WideMargin& operator=(const WideMargin&) = delete;
+
+   private:
+    Bus& bus_;
+    double saved_;
+  };
+
+  Bus& bus_;
+  std::vector<Joint> joints_;
+  DriverOptions options_;
+  std::function<int64_t()> wall_clock_ns_;
+  std::function<void(const LatencySample&)> latency_cb_;
+  bool active_ = false;
+  size_t next_read_ = 0;
+
+  mutable std::mutex mutex_;  // guards pending_, pending_latency_, events_, target counters
+  std::vector<Pending> pending_;
+  std::vector<LatencySample> pending_latency_;
+  std::vector<std::string> events_;
+  std::atomic<bool> new_targets_{false};
+  std::atomic<bool> accepting_{false};
+
+  DriverStats stats_;  // cycle-thread counters; the target counters live under mutex_
+  uint64_t targets_accepted_ = 0, targets_rejected_ = 0, targets_clamped_ = 0;
+  LatencyStats latency_;
+};
+
+}  // namespace conbe::hw

@@ -1,0 +1,163 @@
+// conbe-dxl-sim: a Dynamixel bus on a pty (design.md §6). A test fixture and the embedded default's
+// servos, not a DDS component.
+//
+//   conbe-dxl-sim [--config dxl_sim.yaml] [--bus hw_dynamixel.yaml] [--link PATH] [--dump PATH]
+//                 [--dump-period S] [--seed N] [--fault-ratio R]
+//
+// Prints "conbe-dxl-sim: serving N servos on /dev/pts/K" once the port is ready; --link makes PATH a
+// symlink to it (removed at exit). --dump writes every servo's control table and fault counters as
+// JSON (atomically, every --dump-period seconds, and at exit). --fault-ratio R splits R evenly over
+// dropped replies, corrupted bytes and error bits. SIGINT/SIGTERM: final dump, clean exit.
+#include "sim_bus.hpp"
+#include "pty.hpp"
+
+#include <poll.h>
+#include <signal.h>
+#include <sys/signalfd.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace {
+
+using conbe::hw::sim::SimClock;
+
+struct Options {
+  std::string config, bus, link, dump;
+  double dump_period_s = 0.1;
+  std::optional<uint64_t> seed;
+  std::optional<double> fault_ratio;
+};
+
+Options parse(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
+      return argv[++i];
+    };
+    if (a == "--config") o.config = value();
+    else if (a == "--bus") o.bus = value();
+    else if (a == "--link") o.link = value();
+    else if (a == "--dump") o.dump = value();
+    else if (a == "--dump-period") o.dump_period_s = std::stod(value());
+    else if (a == "--seed") o.seed = std::stoull(value());
+    else if (a == "--fault-ratio") o.fault_ratio = std::stod(value());
+    else if (a == "--help" || a == "-h") {
+      std::cout << "conbe-dxl-sim [--config FILE] [--bus FILE] [--link PATH] [--dump PATH] [--dump-period S] "
+                   "[--seed N] [--fault-ratio R]\n";
+      std::exit(0);
+    } else {
+      throw std::invalid_argument("unknown argument '" + a + "'");
+    }
+  }
+  return o;
+}
+
+void write_dump(const std::string& path, const nlohmann::json& j) {
+  if (path.empty()) return;
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp);
+    out << j.dump(1) << "\n";
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+void sleep_until(SimClock::time_point t) {
+  const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(t.time_since_epoch()).count();
+  timespec ts{static_cast<time_t>(ns / 1'000'000'000), static_cast<long>(ns % 1'000'000'000)};
+  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
+  }
+}
+
+int run(const Options& o) {
+  conbe::hw::sim::SimSetup setup = conbe::hw::sim::load_sim_setup(o.config, o.bus);
+  if (o.seed) setup.config.faults.seed = *o.seed;
+  if (o.fault_ratio) {
+    setup.config.faults.drop_reply_ratio = *o.fault_ratio / 3;
+    setup.config.faults.corrupt_byte_ratio = *o.fault_ratio / 3;
+    setup.config.faults.error_bit_ratio = *o.fault_ratio / 3;
+  }
+  // steady_clock is CLOCK_MONOTONIC on Linux, which sleep_until relies on.
+  static_assert(std::is_same_v<SimClock, std::chrono::steady_clock>);
+
+  sigset_t mask;
+  sigemptyset(&mask);
+  sigaddset(&mask, SIGINT);
+  sigaddset(&mask, SIGTERM);
+  sigprocmask(SIG_BLOCK, &mask, nullptr);
+  const int sfd = signalfd(-1, &mask, SFD_CLOEXEC);
+  if (sfd < 0) throw std::runtime_error(std::string("signalfd: ") + std::strerror(errno));
+
+  conbe::hw::sim::Pty pty;
+  const auto start = SimClock::now();
+  conbe::hw::sim::SimBus bus(setup.servos, setup.config, start);
+  if (!o.link.empty()) {
+    std::error_code ec;
+    std::filesystem::remove(o.link, ec);
+    std::filesystem::create_symlink(pty.slave_path(), o.link);
+  }
+  write_dump(o.dump, bus.dump(start));
+  std::cout << "conbe-dxl-sim: serving " << bus.size() << " servos (" << setup.servos_file << ") at "
+            << setup.config.baud_bps << " bps on " << pty.slave_path()
+            << (o.link.empty() ? "" : " (link " + o.link + ")") << std::endl;
+
+  auto next_dump = start + std::chrono::duration_cast<SimClock::duration>(std::chrono::duration<double>(o.dump_period_s));
+  std::vector<uint8_t> buf(4096);
+  bool running = true;
+  while (running) {
+    pollfd fds[2] = {{pty.master(), POLLIN, 0}, {sfd, POLLIN, 0}};
+    const int r = ::poll(fds, 2, 10);
+    if (r < 0 && errno != EINTR) throw std::runtime_error(std::string("poll: ") + std::strerror(errno));
+    if (fds[1].revents & POLLIN) running = false;
+    if (fds[0].revents & POLLIN) {
+      const ssize_t n = ::read(pty.master(), buf.data(), buf.size());
+      if (n > 0) {
+        const auto arrival = SimClock::now();
+        for (const conbe::hw::sim::Outgoing& out : bus.receive(std::span<const uint8_t>(buf.data(), static_cast<size_t>(n)), arrival)) {
+          sleep_until(out.due);
+          if (::write(pty.master(), out.bytes.data(), out.bytes.size()) < 0 && errno != EAGAIN)
+            throw std::runtime_error(std::string("write: ") + std::strerror(errno));
+        }
+      }
+    }
+    const auto now = SimClock::now();
+    bus.advance(now);
+    if (!o.dump.empty() && now >= next_dump) {
+      write_dump(o.dump, bus.dump(now));
+      next_dump = now + std::chrono::duration_cast<SimClock::duration>(std::chrono::duration<double>(o.dump_period_s));
+    }
+  }
+  write_dump(o.dump, bus.dump(SimClock::now()));
+  if (!o.link.empty()) {
+    std::error_code ec;
+    std::filesystem::remove(o.link, ec);
+  }
+  ::close(sfd);
+  std::cout << "conbe-dxl-sim: stopped" << std::endl;
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(parse(argc, argv));
+  } catch (const conbe::hw::BusConfigError& e) {
+    std::cerr << "conbe-dxl-sim: config error: " << e.what() << std::endl;
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "conbe-dxl-sim: " << e.what() << std::endl;
+    return 1;
+  }
+}

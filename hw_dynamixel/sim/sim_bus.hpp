@@ -1,0 +1,106 @@
+#pragma once
+// A chain of simulated servos on one half-duplex line: it takes the host's bytes as they arrive and
+// says which bytes go back when. Wire timing: 10 bits per byte at the configured baud rate, the
+// servo's return delay (register 5), and one line clock, so a READ queued behind a SYNC_WRITE waits
+// for it. Faults are injected from a seeded generator, and every injected fault is counted.
+
+#include "conbe/hw_dynamixel/bus_config.hpp"
+#include "sim_servo.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdint>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace conbe::hw::sim {
+
+using SimClock = std::chrono::steady_clock;
+
+struct Faults {
+  uint64_t seed = 1;
+  double drop_reply_ratio = 0.0;     // a reply is not sent
+  double corrupt_byte_ratio = 0.0;   // one byte of a reply is flipped
+  double error_bit_ratio = 0.0;      // a reply carries an error bit it should not
+  uint8_t error_bits_mask = 0x5B;    // which bits (default: voltage, angle, range, checksum, instruction)
+  int vanish_id = -1;                // this servo stops answering ...
+  double vanish_at_s = 0.0;          // ... from this time after start
+  double vanish_for_s = 1e9;         // ... for this long
+  int overheat_id = -1;              // this servo's temperature jumps above its limit ...
+  double overheat_at_s = 0.0;        // ... at this time after start
+};
+
+struct SimConfig {
+  double baud_bps = 1e6;
+  bool wire_timing = true;
+  bool echo = false;                     // behave like an adapter that echoes the host's bytes
+  std::optional<uint8_t> return_delay;   // register 5 at power-up (units of 2 us); none: factory 250
+  std::optional<uint8_t> status_return_level;
+  Physics physics;
+  Faults faults;
+  std::vector<std::pair<uint8_t, uint16_t>> model_number_overrides;  // (id, model number): wrong-model tests
+  std::vector<std::pair<uint8_t, double>> initial_rad;               // (id, servo angle at power-up)
+};
+
+struct Outgoing {
+  SimClock::time_point due;  // when the last byte reaches the host
+  Bytes bytes;
+};
+
+struct ServoFaultCounters {
+  uint64_t instructions = 0;   // addressed to it (including broadcast and SYNC_WRITE)
+  uint64_t replies = 0;
+  uint64_t dropped = 0;
+  uint64_t corrupted = 0;
+  uint64_t error_bits = 0;
+  uint64_t vanished_ignored = 0;
+};
+
+class SimBus {
+ public:
+  SimBus(std::vector<ServoConfig> servos, SimConfig config, SimClock::time_point start);
+
+  /// Bytes from the host at `arrival`; returns what to send back and when.
+  [[nodiscard]] std::vector<Outgoing> receive(std::span<const uint8_t> bytes, SimClock::time_point arrival);
+  /// Physics up to `now`.
+  void advance(SimClock::time_point now);
+
+  [[nodiscard]] nlohmann::json dump(SimClock::time_point now) const;
+  [[nodiscard]] size_t size() const { return servos_.size(); }
+  [[nodiscard]] const SimServo& servo(size_t i) const { return servos_[i]; }
+
+ private:
+  struct Entry {
+    ServoConfig config;
+    ServoFaultCounters counters;
+  };
+  [[nodiscard]] SimServo* find(uint8_t id);
+  [[nodiscard]] bool vanished(uint8_t id, SimClock::time_point now) const;
+  void handle(const Frame& frame, size_t wire_bytes, SimClock::time_point arrival, std::vector<Outgoing>& out);
+  [[nodiscard]] double byte_time_s() const { return config_.wire_timing ? 10.0 / config_.baud_bps : 0.0; }
+  [[nodiscard]] bool chance(double p);
+
+  SimConfig config_;
+  std::vector<SimServo> servos_;
+  std::vector<Entry> entries_;
+  FrameParser parser_{FrameKind::Instruction};
+  std::mt19937_64 rng_;
+  SimClock::time_point start_;
+  SimClock::time_point last_step_;
+  SimClock::time_point line_free_;
+  bool overheat_done_ = false;
+  uint64_t checksum_errors_ = 0;
+  uint64_t sync_writes_ = 0;
+};
+
+/// Reads dxl_sim.yaml; `servos_file` (hw_dynamixel.yaml) gives the chain. Throws BusConfigError.
+struct SimSetup {
+  SimConfig config;
+  std::vector<ServoConfig> servos;
+  std::string servos_file;
+};
+[[nodiscard]] SimSetup load_sim_setup(const std::string& sim_file, const std::string& servos_file_override);
+
+}  // namespace conbe::hw::sim

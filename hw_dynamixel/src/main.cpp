@@ -1,0 +1,323 @@
+// conbe-hw-dynamixel: the only process that opens the Dynamixel bus (design.md §6, thesis §3.1).
+//
+// Subscribes joint_targets/arm and joint_targets/head (Qos::Command); publishes joint_states
+// (sensor_msgs/JointState layout, Qos::State: a latest-value stream, so a late joiner gets the
+// current pose at once and a slow reader drops stale states instead of queueing them),
+// servo_states (conbe_msgs/ServoStates, Qos::State) and diagnostics (1 Hz, from the runtime).
+//
+// Threads: the bus cycle runs on its own thread at a fixed rate (steady clock); the runtime's spin
+// thread takes targets (Driver::set_targets is thread-safe) and publishes the latest snapshot of the
+// cycle from a timer, so nothing touches DDS after spin() returns. At SIGINT/SIGTERM spin() returns,
+// the cycle stops, and the servos are parked (optional) and their torque turned off before exit.
+#include "conbe/hw_dynamixel/bus.hpp"
+#include "conbe/hw_dynamixel/bus_config.hpp"
+#include "conbe/hw_dynamixel/driver.hpp"
+#include "conbe/hw_dynamixel/error_bits.hpp"
+#include "conbe/hw_dynamixel/serial_port.hpp"
+#include "conbe/hw_dynamixel/wire_timing.hpp"
+#include "conbe/runtime/node.hpp"
+#include "conbe/runtime/time.hpp"
+
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+namespace {
+
+namespace hw = conbe::hw;
+namespace rt = conbe::rt;
+
+rt::Parameters declare() {
+  rt::Parameters p;
+  p.text("port", std::string("/dev/ttyUSB0"), "serial device of the RS-485 adapter (or the simulator's pty link)");
+  p.number("port_wait_s", 5.0, 0.0, 600.0, "s", "how long to wait for the port to appear (the simulator may start later)");
+  p.number("baud_bps", 1e6, 7343.0, 3e6, "bit/s", "bus speed; Tables 3.1/3.2: 7343 bps .. 1 Mbps");
+  p.flag("echo", false, "the adapter echoes what it sends (half-duplex without echo cancel): discard it");
+  p.number("cycle_rate_hz", 100.0, 1.0, 1000.0, "Hz", "fixed rate of the bus cycle (1 SYNC_WRITE + READs)");
+  p.number("return_delay_us", 0.0, -1.0, 508.0, "us", "return delay written to every servo at start-up; -1 keeps theirs");
+  p.number("timeout_margin_s", 0.003, 0.0, 1.0, "s", "margin over wire time + return delay for every reply deadline");
+  p.integer("max_retries", 2, 0, 10, "", "retries of a corrupted reply or a checksum/instruction error");
+  p.integer("vanish_after_timeouts", 5, 1, 1000, "", "timeouts in a row before a servo is reported gone");
+  p.integer("vanished_probe_period", 20, 1, 10000, "cycles", "how often a vanished servo is probed");
+  p.integer("reads_per_cycle", 0, 0, 253, "", "READs per cycle, round-robin; 0 = every servo");
+  p.number("watchdog_timeout_s", 1.0, 0.01, 3600.0, "s", "no target for a joint this long -> watchdog_action");
+  p.text("watchdog_action", std::string("hold"), "hold (stop where it is) or torque_off");
+  p.text("shutdown_action", std::string("torque_off"), "torque_off, or park (home_rad of joints.yaml) then torque_off");
+  p.number("park_timeout_s", 5.0, 0.0, 60.0, "s", "longest park before torque off");
+  p.text("joint_limits_file", std::string(""), "joints.yaml (motion's limits, clamped to); relative to this file");
+  p.text("latency_log", std::string(""), "CSV of (topic, frame_seq, source_publish_time_ns, write_time_ns); empty: none");
+  p.number("state_publish_rate_hz", 100.0, 1.0, 1000.0, "Hz", "joint_states rate (latest cycle's readings)");
+  p.number("servo_states_rate_hz", 10.0, 0.1, 1000.0, "Hz", "servo_states rate");
+  p.section("servos", true, "the chain: [{joint, id, model, offset_rad, direction, min_rad, max_rad, ...}]");
+  return p;
+}
+
+/// Everything that outlives the Node: the bus, the driver and the cycle thread.
+struct Hardware {
+  std::unique_ptr<hw::SerialPort> port;
+  std::unique_ptr<hw::Bus> bus;
+  std::unique_ptr<hw::Driver> driver;
+  std::thread thread;
+  std::atomic<bool> stop{false};
+  std::atomic<bool> failed{false};
+  hw::ShutdownAction shutdown_action = hw::ShutdownAction::TorqueOff;
+  std::ofstream latency_csv;
+
+  std::mutex mutex;  // guards the snapshot
+  std::vector<hw::JointReading> readings;
+  hw::DriverStats stats;
+  hw::BusTotals totals;
+  double latency_p50_s = 0, latency_p99_s = 0;
+  uint64_t latency_count = 0;
+  uint64_t snapshot_seq = 0;
+  std::vector<std::string> events;
+};
+
+std::unique_ptr<hw::SerialPort> open_port(const std::string& device, double baud, double wait_s, const rt::Logger& log) {
+  const auto deadline = std::chrono::steady_clock::now() + hw::to_duration(wait_s);
+  for (bool logged = false;; logged = true) {
+    if (std::filesystem::exists(device) || std::chrono::steady_clock::now() >= deadline)
+      return std::make_unique<hw::SerialPort>(device, baud);  // throws with the reason
+    if (!logged) log.info("waiting for ", device);
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+}
+
+void cycle_loop(Hardware& h, double rate_hz, const rt::Logger& log) {
+  const auto period = hw::to_duration(1.0 / rate_hz);
+  auto next = std::chrono::steady_clock::now();
+  while (!h.stop) {
+    const hw::CycleResult r = h.driver->cycle(std::chrono::steady_clock::now());
+    {
+      std::lock_guard lock(h.mutex);
+      h.readings = h.driver->readings();
+      h.stats = h.driver->stats();
+      h.totals = h.bus->totals();
+      h.latency_p50_s = h.driver->latency().quantile_s(0.5);
+      h.latency_p99_s = h.driver->latency().quantile_s(0.99);
+      h.latency_count = h.driver->latency().count();
+      ++h.snapshot_seq;
+      for (auto& e : h.driver->take_events()) h.events.push_back(std::move(e));
+    }
+    if (r == hw::CycleResult::IoError) {
+      log.error("the serial port failed: stopping the bus");
+      h.failed = true;
+      return;
+    }
+    next += period;
+    const auto now = std::chrono::steady_clock::now();
+    if (next < now) next = now;  // overran: start the next cycle at once, never burst to catch up
+    std::this_thread::sleep_until(next);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Hardware h;
+  const rt::Logger log("hw_dynamixel");
+  const int code = rt::run_component("hw_dynamixel", declare(), argc, argv, [&h, &log](rt::Node& node) {
+    const rt::Parameters& p = node.params();
+    // Config: the chain, the joint limits, the policies.
+    std::vector<hw::ServoConfig> servos;
+    std::map<std::string, hw::JointLimits> limits;
+    try {
+      const rt::ConfigNode section = p.get_section("servos");
+      servos = hw::parse_servos(section.yaml(), section.file(), section.key_path().empty() ? "servos" : section.key_path());
+      if (const std::string f = p.get_string("joint_limits_file"); !f.empty()) limits = hw::load_joint_limits(p.resolve_path(f));
+    } catch (const hw::BusConfigError& e) {
+      throw rt::ConfigError(e.what());
+    }
+    for (const hw::ServoConfig& s : servos)
+      if (!limits.empty() && !limits.count(s.joint))
+        throw rt::ConfigError(p.file() + ": key 'servos': joint '" + s.joint + "' is not in " + p.get_string("joint_limits_file"));
+    hw::DriverOptions o;
+    const double rd = p.get_double("return_delay_us");
+    o.return_delay_s = rd < 0 ? std::nullopt : std::optional<double>(rd * 1e-6);
+    o.watchdog_timeout_s = p.get_double("watchdog_timeout_s");
+    const std::string wa = p.get_string("watchdog_action");
+    if (wa != "hold" && wa != "torque_off")
+      throw rt::ConfigError(p.file() + ": key 'watchdog_action': expected hold or torque_off, got '" + wa + "'");
+    o.watchdog_action = wa == "hold" ? hw::WatchdogAction::Hold : hw::WatchdogAction::TorqueOff;
+    const std::string sa = p.get_string("shutdown_action");
+    if (sa != "torque_off" && sa != "park")
+      throw rt::ConfigError(p.file() + ": key 'shutdown_action': expected torque_off or park, got '" + sa + "'");
+    h.shutdown_action = sa == "park" ? hw::ShutdownAction::ParkThenTorqueOff : hw::ShutdownAction::TorqueOff;
+    o.vanish_after_timeouts = static_cast<int>(p.get_int("vanish_after_timeouts"));
+    o.vanished_probe_period = static_cast<int>(p.get_int("vanished_probe_period"));
+    o.reads_per_cycle = static_cast<size_t>(p.get_int("reads_per_cycle"));
+    o.park_timeout_s = p.get_double("park_timeout_s");
+
+    // Bus: open, configure (ping, model, limits, return delay), activate (soft torque on).
+    const std::string device = p.get_string("port");
+    h.port = open_port(device, p.get_double("baud_bps"), p.get_double("port_wait_s"), node.log());
+    hw::BusOptions bo;
+    bo.echo = p.get_bool("echo");
+    bo.timeout_margin_s = p.get_double("timeout_margin_s");
+    bo.max_retries = static_cast<int>(p.get_int("max_retries"));
+    h.bus = std::make_unique<hw::Bus>(*h.port, bo);
+    h.driver = std::make_unique<hw::Driver>(*h.bus, servos, limits, o, [] { return rt::wall_clock_ns(); });
+    std::string message;
+    if (const hw::StartResult r = h.driver->configure(message); r != hw::StartResult::Ok)
+      throw std::runtime_error("start-up check failed on " + device + ": " + message);
+    if (const hw::StartResult r = h.driver->activate(std::chrono::steady_clock::now(), message); r != hw::StartResult::Ok)
+      throw std::runtime_error("activation failed on " + device + ": " + message);
+    node.log().info("bus up on ", device, " at ", p.get_double("baud_bps"), " bps: ", servos.size(),
+                    " servos answer with the configured models; torque on, holding their present positions");
+
+    if (const std::string f = p.get_string("latency_log"); !f.empty()) {
+      h.latency_csv.open(p.resolve_path(f));
+      if (!h.latency_csv) throw rt::ConfigError("latency_log: cannot write '" + f + "'");
+      h.latency_csv << "frame_seq,source_publish_time_ns,write_time_ns\n";
+      h.driver->on_latency_sample([&h](const hw::LatencySample& s) {
+        h.latency_csv << s.frame_seq << ',' << s.source_publish_time_ns << ',' << s.write_time_ns << '\n';
+      });
+    }
+
+    // Targets.
+    for (const char* topic : {"joint_targets/arm", "joint_targets/head"}) {
+      node.subscribe<conbe_msgs::msg::JointTargets>(
+          topic, rt::Qos::Command, [&h, &node, topic = std::string(topic)](const conbe_msgs::msg::JointTargets& m) {
+            hw::TargetCommand c;
+            c.names.assign(m.name().begin(), m.name().end());
+            c.position_rad = m.position_rad();
+            c.velocity_rad_s = m.velocity_rad_s();
+            c.torque_limit_ratio = m.torque_limit_ratio();
+            c.frame_seq = m.frame().seq();
+            c.source_publish_time_ns = m.frame().source_publish_time_ns();
+            const hw::TargetResult r = h.driver->set_targets(c, std::chrono::steady_clock::now());
+            if (!hw::accepted(r)) node.log().warn(topic, " frame ", c.frame_seq, ": ", hw::to_string(r));
+          });
+    }
+
+    // Outputs, from the cycle's latest snapshot.
+    auto joint_pub = node.publisher<sensor_msgs::msg::JointState>("joint_states", rt::Qos::State);
+    auto servo_pub = node.publisher<conbe_msgs::msg::ServoStates>("servo_states", rt::Qos::State);
+    auto last_seq = std::make_shared<uint64_t>(0);
+    node.every(hw::to_duration(1.0 / p.get_double("state_publish_rate_hz")), [&h, joint_pub, last_seq] {
+      sensor_msgs::msg::JointState js;
+      {
+        std::lock_guard lock(h.mutex);
+        if (h.snapshot_seq == *last_seq) return;
+        *last_seq = h.snapshot_seq;
+        for (const hw::JointReading& r : h.readings) {
+          if (!r.have_state) continue;
+          js.name().push_back(r.name);
+          js.position().push_back(r.position_rad);
+          js.velocity().push_back(r.velocity_rad_s);
+          js.effort().push_back(r.load_ratio);  // signed fraction of max torque (see JointState.idl)
+        }
+      }
+      js.header().stamp(rt::time_from_ns(rt::wall_clock_ns()));
+      js.header().frame_id("conbe");
+      joint_pub.publish(js);
+    });
+    node.every(hw::to_duration(1.0 / p.get_double("servo_states_rate_hz")), [&h, servo_pub] {
+      conbe_msgs::msg::ServoStates ss;
+      {
+        std::lock_guard lock(h.mutex);
+        for (const hw::JointReading& r : h.readings) {
+          conbe_msgs::msg::ServoState s;
+          s.joint(r.name);
+          s.id(r.id);
+          s.model_number(r.model_number);
+          s.temperature_c(r.temperature_c);
+          s.voltage_v(r.voltage_v);
+          s.load_ratio(r.load_ratio);
+          s.error_bits(r.error_bits);
+          s.torque_enabled(r.torque_enabled);
+          s.responding(r.responding);
+          s.timeouts(r.counters.timeouts);
+          s.checksum_errors(r.counters.checksum_errors);
+          s.retries(r.counters.retries);
+          ss.servos().push_back(s);
+        }
+        ss.cycles(h.stats.cycles);
+        ss.last_cycle_s(h.stats.last_cycle_s);
+      }
+      ss.header().stamp(rt::time_from_ns(rt::wall_clock_ns()));
+      ss.header().frame_id("conbe");
+      servo_pub.publish(ss);
+    });
+    // Diagnostics (1 Hz heartbeat of the runtime) and the event log.
+    node.every(std::chrono::milliseconds(200), [&h, &node] {
+      std::vector<std::string> events;
+      std::vector<hw::JointReading> readings;
+      hw::DriverStats st;
+      hw::BusTotals bt;
+      double p50, p99;
+      uint64_t lat_n;
+      {
+        std::lock_guard lock(h.mutex);
+        events.swap(h.events);
+        readings = h.readings;
+        st = h.stats;
+        bt = h.totals;
+        p50 = h.latency_p50_s;
+        p99 = h.latency_p99_s;
+        lat_n = h.latency_count;
+      }
+      for (const std::string& e : events) node.log().warn(e);
+      if (h.failed) {
+        node.set_status(rt::Health::Error, "serial port failed");
+        node.shutdown(1);
+        return;
+      }
+      size_t gone = 0, faulted = 0;
+      for (const hw::JointReading& r : readings) {
+        const std::string k = r.name + ".";
+        node.set_value(k + "temperature_c", r.temperature_c);
+        node.set_value(k + "voltage_v", r.voltage_v);
+        node.set_value(k + "load_ratio", r.load_ratio);
+        node.set_value(k + "error_bits", hw::describe_error_bits(r.error_bits));
+        node.set_value(k + "torque", r.torque_enabled ? std::string("on") : std::string("off: ") + hw::to_string(r.torque_off_reason));
+        node.set_value(k + "responding", r.responding ? "yes" : "no");
+        node.set_value(k + "timeouts", static_cast<double>(r.counters.timeouts));
+        node.set_value(k + "checksum_errors", static_cast<double>(r.counters.checksum_errors));
+        node.set_value(k + "error_replies", static_cast<double>(r.counters.error_replies));
+        node.set_value(k + "retries", static_cast<double>(r.counters.retries));
+        gone += r.responding ? 0 : 1;
+        faulted += (r.torque_off_reason == hw::TorqueOffReason::Overheating ||
+                    r.torque_off_reason == hw::TorqueOffReason::Overload) ? 1 : 0;
+      }
+      node.set_value("cycles", static_cast<double>(st.cycles));
+      node.set_value("last_cycle_ms", st.last_cycle_s * 1e3);
+      node.set_value("sync_writes", static_cast<double>(st.sync_writes));
+      node.set_value("targets_accepted", static_cast<double>(st.targets_accepted));
+      node.set_value("targets_rejected", static_cast<double>(st.targets_rejected));
+      node.set_value("targets_clamped", static_cast<double>(st.targets_clamped));
+      node.set_value("watchdog_trips", static_cast<double>(st.watchdog_trips));
+      node.set_value("timeouts", static_cast<double>(bt.timeouts));
+      node.set_value("checksum_errors", static_cast<double>(bt.checksum_errors));
+      node.set_value("error_replies", static_cast<double>(bt.error_replies));
+      node.set_value("retries", static_cast<double>(bt.retries));
+      node.set_value("stray_replies", static_cast<double>(bt.stray_replies));
+      node.set_value("latency_samples", static_cast<double>(lat_n));
+      node.set_value("latency_p50_ms", p50 * 1e3);
+      node.set_value("latency_p99_ms", p99 * 1e3);
+      if (gone + faulted > 0)
+        node.set_status(rt::Health::Warn, std::to_string(gone) + " servo(s) not answering, " + std::to_string(faulted) +
+                                              " torque off on a fault");
+      else
+        node.set_status(rt::Health::Ok, "running");
+    });
+
+    h.thread = std::thread(cycle_loop, std::ref(h), p.get_double("cycle_rate_hz"), std::cref(log));
+  });
+
+  // spin() has returned (signal, shutdown or error) and the Node is gone: leave the arm safe.
+  h.stop = true;
+  if (h.thread.joinable()) h.thread.join();
+  if (h.driver && !h.failed) {
+    if (h.shutdown_action == hw::ShutdownAction::ParkThenTorqueOff) {
+      log.info(h.driver->park(std::chrono::steady_clock::now()) ? "parked" : "park incomplete (timeout)");
+    }
+    const size_t confirmed = h.driver->deactivate();
+    log.info("torque off: ", confirmed, " of ", h.driver->joint_count(), " servos confirmed");
+  }
+  return code;
+}
