@@ -2,7 +2,9 @@
 //   conbe-monitor list [--wait S]            topics, types, publishers and subscribers (host, process)
 //   conbe-monitor echo TOPIC [--json] [--count N]
 //   conbe-monitor hz TOPIC [--window N] [--count N]
+//   conbe-monitor robot                      one live line: frame, motivation, emotion, behavior
 // TOPIC is a ROS name (/conbe/emotion), a conbe-relative name (emotion) or a DDS name (rt/conbe/emotion).
+#include "conbe/cognition/classes.hpp"
 #include "conbe/monitor/period_stats.hpp"
 #include "conbe/runtime/node.hpp"
 #include "conbe/runtime/time.hpp"
@@ -10,6 +12,8 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
+#include <optional>
+#include <unistd.h>
 #include <iomanip>
 #include <iostream>
 #include <map>
@@ -55,9 +59,11 @@ Options parse(const std::vector<std::string>& args) {
     else if (o.topic.empty()) o.topic = a;
     else throw std::invalid_argument("unexpected argument '" + a + "'");
   }
-  if (o.command != "list" && o.command != "echo" && o.command != "hz")
-    throw std::invalid_argument("usage: conbe-monitor list | echo TOPIC [--json] [--count N] | hz TOPIC [--window N]");
-  if (o.command != "list" && o.topic.empty()) throw std::invalid_argument(o.command + " needs a TOPIC");
+  if (o.command != "list" && o.command != "echo" && o.command != "hz" && o.command != "robot")
+    throw std::invalid_argument(
+        "usage: conbe-monitor list | echo TOPIC [--json] [--count N] | hz TOPIC [--window N] | robot");
+  if ((o.command == "echo" || o.command == "hz") && o.topic.empty())
+    throw std::invalid_argument(o.command + " needs a TOPIC");
   return o;
 }
 
@@ -106,6 +112,47 @@ conbe::rt::Qos reader_qos(const EndpointInfo& writer) {
   return conbe::rt::Qos::Pipeline;
 }
 
+/// What `robot` shows: the newest of each.
+struct RobotView {
+  std::optional<conbe_msgs::msg::Motivation> motivation;
+  std::optional<conbe_msgs::msg::EmotionState> emotion;
+  std::optional<conbe_msgs::msg::BehaviorState> behavior;
+};
+
+std::string robot_line(const RobotView& v) {
+  namespace cog = conbe::cognition;
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(2);
+  if (v.motivation)
+    out << "frame " << v.motivation->frame().seq() << "  t " << conbe::rt::to_seconds(v.motivation->frame().header().stamp())
+        << " s  motivation " << std::showpos << v.motivation->value() << std::noshowpos
+        << (v.motivation->slope_positive() ? " rising " : " falling");
+  else
+    out << "waiting for motivation";
+  if (v.emotion && v.emotion->expressed() < cog::kEmotionCount)
+    out << "  emotion " << cog::kEmotionNames[v.emotion->expressed()] << " ("
+        << v.emotion->probabilities()[v.emotion->expressed()] << ")";
+  if (v.behavior && v.behavior->selected() < cog::kBehaviorCount)
+    out << "  behavior " << cog::kBehaviorNames[v.behavior->selected()] << " ("
+        << v.behavior->probabilities()[v.behavior->selected()] << ")";
+  return out.str();
+}
+
+void watch_robot(Node& node) {
+  auto view = std::make_shared<RobotView>();
+  node.subscribe<conbe_msgs::msg::Motivation>("motivation", conbe::rt::Qos::Sensor,
+                                              [view](const conbe_msgs::msg::Motivation& m) { view->motivation = m; });
+  node.subscribe<conbe_msgs::msg::EmotionState>("emotion", conbe::rt::Qos::State,
+                                                [view](const conbe_msgs::msg::EmotionState& m) { view->emotion = m; });
+  node.subscribe<conbe_msgs::msg::BehaviorState>("behavior", conbe::rt::Qos::State,
+                                                 [view](const conbe_msgs::msg::BehaviorState& m) { view->behavior = m; });
+  const bool tty = isatty(STDOUT_FILENO);
+  // On a terminal one line redrawn 5 times a second; otherwise a line a second.
+  node.every(tty ? std::chrono::milliseconds(200) : std::chrono::milliseconds(1000), [view, tty] {
+    std::cout << (tty ? "\r\033[K" : "") << robot_line(*view) << (tty ? "" : "\n") << std::flush;
+  });
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -117,6 +164,10 @@ int main(int argc, char** argv) {
       "monitor", params, argc, argv,
       [](Node& node) {
         const Options o = parse(node.positional_args());
+        if (o.command == "robot") {
+          watch_robot(node);
+          return;
+        }
         if (o.command == "list") {
           std::this_thread::sleep_for(std::chrono::duration<double>(o.wait_s));
           print_list(node.endpoints(), node.name());
