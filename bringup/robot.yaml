@@ -1,0 +1,53 @@
+# The robot: the two cameras and the real Dynamixel bus (port:=/dev/ttyUSB0).
+#   conbe-launch bringup/robot.yaml port:=/dev/ttyUSB0
+# The hardware starts first and stops last, so the arm is left safe (torque off, or parked).
+description: camera (head, hand) -> dopamine -> motivation -> cognition -> emotion -> behavior -> motion -> hw_dynamixel; eyes on the LCDs
+ready: notify
+stop_timeout_s: 8
+components:
+  - name: hw_dynamixel
+    executable: conbe-hw-dynamixel
+    params: config/hw_dynamixel.yaml
+    restart: on-failure
+    max_restarts: 3
+  - name: eyes
+    executable: conbe-eyes
+    params: config/eyes.yaml
+    restart: on-failure
+  - name: motion
+    executable: conbe-motion
+    params: config/motion.yaml
+    restart: on-failure
+  - name: behavior
+    executable: conbe-behavior
+    params: config/behavior.yaml
+    restart: on-failure
+  - name: emotion
+    executable: conbe-emotion
+    params: config/emotion.yaml
+    restart: on-failure
+  - name: cognition
+    executable: conbe-cognition
+    params: config/cognition.yaml
+    ready_timeout_s: 60
+    restart: on-failure
+  - name: motivation
+    executable: conbe-motivation
+    params: config/motivation.yaml
+    restart: on-failure
+  - name: dopamine
+    executable: conbe-dopamine
+    params: config/dopamine.yaml
+    restart: on-failure
+  - name: camera_head
+    executable: conbe-camera
+    params: config/camera.yaml
+    overrides: ["camera:=head", "device:=0"]
+    restart: on-failure
+    backoff_s: 1.0
+  - name: camera_hand
+    executable: conbe-camera
+    params: config/camera.yaml
+    overrides: ["camera:=hand", "device:=1"]
+    restart: on-failure
+    backoff_s: 1.0

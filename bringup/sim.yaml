@@ -1,0 +1,45 @@
+# The embedded default: the whole robot on a replayed dataset, with the simulated Dynamixel bus.
+#   conbe-launch bringup/sim.yaml dataset:=build/datasets/condition1 [mode:=lockstep]
+# Started in this order, each once the previous one is set up, so that no frame is published before
+# its consumers exist; stopped in reverse order (replay first, the hardware and its bus last).
+description: replay (both cameras) -> dopamine -> motivation -> cognition -> emotion -> behavior -> motion -> hw_dynamixel on conbe-dxl-sim; eyes headless
+ready: notify
+stop_timeout_s: 8
+components:
+  - name: dxl_sim
+    executable: conbe-dxl-sim
+    args: [--config, "${config_dir}/config/dxl_sim.yaml", --link, "${run_dir}/dxl",
+           --dump, "${run_dir}/dxl_registers.json"]
+    ready: started
+    wait_for_file: "${run_dir}/dxl"
+  - name: hw_dynamixel
+    executable: conbe-hw-dynamixel
+    params: config/hw_dynamixel.yaml
+    overrides: ["port:=${run_dir}/dxl"]
+  - name: eyes
+    executable: conbe-eyes
+    params: config/eyes.yaml
+    overrides: ["windows:=false"]
+  - name: motion
+    executable: conbe-motion
+    params: config/motion.yaml
+  - name: behavior
+    executable: conbe-behavior
+    params: config/behavior.yaml
+  - name: emotion
+    executable: conbe-emotion
+    params: config/emotion.yaml
+  - name: cognition
+    executable: conbe-cognition
+    params: config/cognition.yaml
+    ready_timeout_s: 60            # trains its two maps at start-up
+  - name: motivation
+    executable: conbe-motivation
+    params: config/motivation.yaml
+  - name: dopamine
+    executable: conbe-dopamine
+    params: config/dopamine.yaml
+  - name: replay
+    executable: conbe-replay
+    params: config/replay.yaml
+    on_exit: shutdown              # the end of the dataset ends the run
