@@ -23,3 +23,7 @@ target_link_libraries(conbe_cognition_params PUBLIC conbe_cognition conbe_runtim
 
 add_executable(conbe-cognition src/main.cpp)
 target_link_libraries(conbe-cognition PRIVATE conbe_cognition_params)
+
+add_executable(conbe-som src/som_main.cpp src/som_pictures.cpp)
+target_link_libraries(conbe-som PRIVATE conbe_cognition_params nlohmann_json::nlohmann_json
+  opencv_core opencv_imgproc opencv_imgcodecs)

@@ -13,7 +13,10 @@
 #include <Motivation.h>
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <condition_variable>
+#include <filesystem>
 #include <cstdlib>
 #include <limits>
 #include <map>
@@ -264,6 +267,42 @@ TEST_F(CognitionProcess, BadParameterExitsTwo) {
   Process p({bin("conbe-cognition"), "--params", kConfig, "topology:=round"});
   EXPECT_EQ(p.wait(30s), 2) << p.output();
   EXPECT_NE(p.output().find("parameter 'topology': unknown SOM topology 'round'"), std::string::npos) << p.output();
+}
+
+}  // namespace
+
+namespace {
+
+TEST(SomTool, TrainsTheSameMapsAsTheLibraryPrintsJsonAndDraws) {
+  conbe::testing::TempDir dir;
+  Process p({bin("conbe-som"), "--params", kConfig, "--json", "--sizes", "5,8", "--out", dir.file("pics"),
+             "--save-behavior", dir.file("b.som"), "--save-emotion", dir.file("e.som")});
+  ASSERT_EQ(p.wait(120s), 0) << p.output();
+  const std::string out = p.output();
+  const auto j = nlohmann::json::parse(out.substr(out.find('{')));
+  EXPECT_EQ(j["behavior"]["rows"], 30);
+  EXPECT_LT(j["behavior"]["quantization_error"].get<double>(), 0.01);
+  EXPECT_EQ(j["behavior"]["topographic_error"].get<double>(), 0.0);
+  EXPECT_EQ(j["emotion"]["bmus"]["Happiness"]["label"], "Happiness");
+  EXPECT_EQ(j["qe_vs_size"].size(), 2u);
+  EXPECT_EQ(j["behavior"]["qe_per_epoch"].size(), 201u);
+  for (const char* png : {"behavior_map.png", "emotion_map.png", "behavior_umatrix.png", "emotion_planes.png",
+                          "qe_training.png", "qe_map_size.png", "behavior_approach_weights.png",
+                          "emotion_happiness_weights.png", "affective_factors.png"}) {
+    EXPECT_TRUE(std::filesystem::file_size(dir.file("pics") + "/" + png) > 1000) << png;
+  }
+  // The saved maps are bit for bit those conbe-cognition trains.
+  const auto library = conbe::cognition::make_cognition(settings());
+  EXPECT_EQ(conbe::som::map_to_text(conbe::som::load_map(dir.file("b.som"))), conbe::som::map_to_text(library.behavior_map()));
+  EXPECT_EQ(conbe::som::map_to_text(conbe::som::load_map(dir.file("e.som"))), conbe::som::map_to_text(library.emotion_map()));
+}
+
+TEST(SomTool, RejectsAMalformedPatternFile) {
+  conbe::testing::TempDir dir;
+  const std::string file = dir.write("b.csv", "class,Moti_flag\n");
+  Process p({bin("conbe-som"), "behavior_patterns:=" + file});
+  EXPECT_EQ(p.wait(60s), 2) << p.output();
+  EXPECT_NE(p.output().find(file + ":1: header must be"), std::string::npos) << p.output();
 }
 
 }  // namespace
