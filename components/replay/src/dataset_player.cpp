@@ -1,0 +1,96 @@
+#include "dataset_player.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace conbe::replay {
+
+using conbe::dataset::FrameStatus;
+
+DatasetPlayer::DatasetPlayer(const conbe::dataset::Manifest& manifest, const std::vector<std::string>& cameras,
+                             const conbe::vision::VisionConfig& vision, bool loop)
+    : loop_(loop) {
+  for (const auto& name : cameras) {
+    const bool known = std::any_of(manifest.cameras.begin(), manifest.cameras.end(), [&](const auto& c) { return c.name == name; });
+    if (!known) throw std::runtime_error("dataset '" + manifest.name + "' has no camera '" + name + "'");
+  }
+  for (const auto& c : manifest.cameras) {
+    if (!cameras.empty() && std::find(cameras.begin(), cameras.end(), c.name) == cameras.end()) continue;
+    Stream s;
+    s.source = std::make_unique<conbe::dataset::FrameSource>(manifest, c);
+    s.processor = std::make_unique<conbe::vision::CameraFrameProcessor>(c.name, c.frame_id, vision);
+    streams_.push_back(std::move(s));
+    if (frames_per_pass_ >= 0) frames_per_pass_ = c.frames >= 0 ? frames_per_pass_ + c.frames : -1;
+  }
+  for (std::size_t i = 0; i < streams_.size(); ++i) fill(streams_[i], i);
+  if (std::all_of(streams_.begin(), streams_.end(), [](const Stream& s) { return s.ended; }))
+    throw std::runtime_error("dataset '" + manifest.name + "' (" + manifest.folder + ") is empty: no frames");
+}
+
+void DatasetPlayer::fill(Stream& s, std::size_t index) {
+  if (s.pending || s.ended) return;
+  PlayedFrame f;
+  f.camera = index;
+  uint64_t seq = 0;
+  f.status = s.source->next(s.image, seq);
+  if (f.status == FrameStatus::End) {
+    s.ended = true;
+    return;
+  }
+  ++s.frames_seen;
+  f.seq = seq + s.seq_offset;
+  f.stamp_ns = s.source->stream().stamp_ns(seq) + stamp_offset_ns_;
+  s.pending = std::move(f);
+}
+
+bool DatasetPlayer::restart() {
+  // Next pass: stamps continue after the longest camera's last frame period, seqs after its count.
+  int64_t pass_ns = 0;
+  for (auto& s : streams_) {
+    if (s.frames_seen == 0) return false;  // a camera with no frames at all: nothing to loop
+    const auto& c = s.source->stream();
+    pass_ns = std::max(pass_ns, c.stamp_ns(s.frames_seen) - c.start_stamp_ns);
+  }
+  stamp_offset_ns_ += pass_ns;
+  for (std::size_t i = 0; i < streams_.size(); ++i) {
+    Stream& s = streams_[i];
+    s.seq_offset += s.frames_seen;
+    s.frames_seen = 0;
+    s.ended = false;
+    s.source->rewind();
+    s.processor->reset();
+    fill(s, i);
+  }
+  ++loops_;
+  return true;
+}
+
+std::optional<int64_t> DatasetPlayer::peek_stamp_ns() {
+  std::optional<int64_t> best;
+  for (std::size_t i = 0; i < streams_.size(); ++i) {
+    fill(streams_[i], i);
+    if (streams_[i].pending && (!best || streams_[i].pending->stamp_ns < *best)) best = streams_[i].pending->stamp_ns;
+  }
+  if (!best && loop_ && restart()) return peek_stamp_ns();
+  return best;
+}
+
+std::optional<PlayedFrame> DatasetPlayer::next() {
+  if (!peek_stamp_ns()) return std::nullopt;
+  std::size_t pick = streams_.size();
+  for (std::size_t i = 0; i < streams_.size(); ++i)
+    if (streams_[i].pending && (pick == streams_.size() || streams_[i].pending->stamp_ns < streams_[pick].pending->stamp_ns))
+      pick = i;  // strict <: ties go to the camera listed first
+  Stream& s = streams_[pick];
+  PlayedFrame f = std::move(*s.pending);
+  s.pending.reset();
+  if (f.status == FrameStatus::Ok) {
+    f.features = s.processor->process(s.image, f.seq, f.stamp_ns);
+  } else {
+    (f.status == FrameStatus::Missing ? missing_ : corrupt_)++;
+    s.processor->reset();  // a gap: "moved" restarts from the next good frame
+  }
+  return f;
+}
+
+}  // namespace conbe::replay

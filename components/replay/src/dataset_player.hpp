@@ -1,0 +1,67 @@
+#pragma once
+// Plays a dataset's cameras merged in stamp order (ties: manifest order), running the vision library
+// on each frame (CameraFrameProcessor, the same code as conbe-camera). Missing and corrupt frames are
+// counted and skipped. With loop, the dataset starts again with stamps and sequence numbers that
+// keep increasing, so downstream time never goes back.
+
+#include "conbe/dataset/frame_source.hpp"
+#include "conbe/vision/camera_frame_processor.hpp"
+
+#include <Features.h>
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace conbe::replay {
+
+struct PlayedFrame {
+  std::size_t camera = 0;  // index into cameras()
+  conbe::dataset::FrameStatus status = conbe::dataset::FrameStatus::Ok;
+  uint64_t seq = 0;
+  int64_t stamp_ns = 0;
+  conbe_msgs::msg::Features features;  // filled when status is Ok
+};
+
+class DatasetPlayer {
+ public:
+  /// Opens every camera of `manifest` named in `cameras` (all when empty). Throws
+  /// std::runtime_error on an unreadable source, a camera not in the dataset, or an empty dataset.
+  DatasetPlayer(const conbe::dataset::Manifest& manifest, const std::vector<std::string>& cameras,
+                const conbe::vision::VisionConfig& vision, bool loop);
+
+  /// The stamp of the next frame, nullopt at the end.
+  [[nodiscard]] std::optional<int64_t> peek_stamp_ns();
+  /// The next frame in stamp order (processed by the vision library when Ok); nullopt at the end.
+  std::optional<PlayedFrame> next();
+
+  [[nodiscard]] std::size_t camera_count() const { return streams_.size(); }
+  [[nodiscard]] const conbe::dataset::CameraStream& camera(std::size_t i) const { return streams_[i].source->stream(); }
+  [[nodiscard]] uint64_t missing() const { return missing_; }
+  [[nodiscard]] uint64_t corrupt() const { return corrupt_; }
+  [[nodiscard]] uint64_t loops() const { return loops_; }
+  /// Frames per pass, all cameras (-1 when a video's length is unknown).
+  [[nodiscard]] long frames_per_pass() const { return frames_per_pass_; }
+
+ private:
+  struct Stream {
+    std::unique_ptr<conbe::dataset::FrameSource> source;
+    std::unique_ptr<conbe::vision::CameraFrameProcessor> processor;
+    std::optional<PlayedFrame> pending;  // read ahead, not yet processed
+    cv::Mat image;
+    bool ended = false;
+    uint64_t seq_offset = 0;  // loops x frames
+    uint64_t frames_seen = 0; // this pass
+  };
+  void fill(Stream& s, std::size_t index);
+  bool restart();
+  std::vector<Stream> streams_;
+  bool loop_;
+  uint64_t missing_ = 0, corrupt_ = 0, loops_ = 0;
+  int64_t stamp_offset_ns_ = 0;
+  long frames_per_pass_ = 0;
+};
+
+}  // namespace conbe::replay

@@ -1,0 +1,222 @@
+// conbe-replay: stands in for both cameras. Reads a dataset (docs/dataset.md), runs the vision library
+// on every frame and publishes features/<camera> exactly as conbe-camera would (FrameRef: stamp =
+// dataset time, seq = frame number, source_publish_time_ns = wall clock at publish).
+//
+// Modes: realtime, scaled (x speed), lockstep (as fast as the pipeline consumes; at most `window`
+// frames in flight, counted against the last frame seen on the terminal topics, so the reliable
+// keep-last-32 Pipeline QoS never overwrites one). All pacing runs on the node's spin thread (a 1 ms
+// timer plus the terminal subscriptions), so there is no other thread.
+
+#include "conbe/dataset/manifest.hpp"
+#include "conbe/runtime/node.hpp"
+#include "conbe/runtime/time.hpp"
+#include "conbe/vision/vision_config_yaml.hpp"
+#include "dataset_player.hpp"
+#include "lockstep_window.hpp"
+#include "replay_mode.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <thread>
+
+namespace {
+
+using conbe::replay::ReplayMode;
+using Clock = std::chrono::steady_clock;
+
+struct Replay {
+  conbe::rt::Node* node = nullptr;
+  std::unique_ptr<conbe::replay::DatasetPlayer> player;
+  std::vector<conbe::rt::Publisher<conbe_msgs::msg::Features>> publishers;  // per camera
+  ReplayMode mode = ReplayMode::Realtime;
+  double speed = 1.0;
+  std::string lockstep_camera;  // frame_id of the frames the terminal topics carry
+  std::optional<std::size_t> lockstep_index;
+  conbe::replay::LockstepWindow window{8};
+  bool has_terminal = false;
+  Clock::time_point start;
+  std::optional<int64_t> first_stamp_ns;
+  Clock::time_point end_deadline;
+  bool finished_publishing = false;
+  double end_timeout_s = 10.0;
+  uint64_t published = 0;
+  bool progress = false;
+  Clock::time_point last_progress;
+  bool pumping = false;
+
+  void report_counts() {
+    node->set_value("published_frames", static_cast<double>(published));
+    node->set_value("missing_frames", static_cast<double>(player->missing()));
+    node->set_value("corrupt_frames", static_cast<double>(player->corrupt()));
+    node->set_value("loops", static_cast<double>(player->loops()));
+    if (player->missing() + player->corrupt() > 0) {
+      std::ostringstream s;
+      s << player->missing() << " missing and " << player->corrupt() << " corrupt frames skipped";
+      node->set_status(conbe::rt::Health::Warn, s.str());
+    }
+  }
+
+  void show_progress(bool force) {
+    if (!progress) return;
+    const auto now = Clock::now();
+    if (!force && now - last_progress < std::chrono::milliseconds(250)) return;
+    last_progress = now;
+    const double elapsed = std::chrono::duration<double>(now - start).count();
+    const long total = player->frames_per_pass();
+    std::fprintf(stderr, "\r[replay] %llu", static_cast<unsigned long long>(published));
+    if (total > 0) std::fprintf(stderr, "/%ld", total);
+    std::fprintf(stderr, " frames  %.1f s  %.0f fps  missing %llu corrupt %llu   ", elapsed,
+                 elapsed > 0 ? published / elapsed : 0.0, static_cast<unsigned long long>(player->missing()),
+                 static_cast<unsigned long long>(player->corrupt()));
+    if (force) std::fprintf(stderr, "\n");
+  }
+
+  /// Publishes every frame that may go now. Runs on the spin thread only.
+  void pump() {
+    if (pumping || finished_publishing) return;
+    pumping = true;
+    while (node->ok()) {
+      const auto stamp = player->peek_stamp_ns();
+      if (!stamp) {
+        finished_publishing = true;
+        end_deadline = Clock::now() + std::chrono::milliseconds(static_cast<int64_t>(end_timeout_s * 1000));
+        report_counts();
+        break;
+      }
+      if (!first_stamp_ns) first_stamp_ns = *stamp;
+      if (mode != ReplayMode::Lockstep && Clock::now() < conbe::replay::due_time(start, *first_stamp_ns, *stamp, speed)) break;
+      if (mode == ReplayMode::Lockstep && !window.open()) break;
+      auto frame = player->next();
+      if (!frame) continue;
+      if (frame->status != conbe::dataset::FrameStatus::Ok) {
+        node->log().warn("camera ", player->camera(frame->camera).name, ": frame ", frame->seq, " ",
+                         conbe::dataset::to_string(frame->status), ", skipped");
+        report_counts();
+        continue;
+      }
+      frame->features.frame().source_publish_time_ns(conbe::rt::wall_clock_ns());
+      publishers[frame->camera].publish(frame->features);
+      ++published;
+      if (lockstep_index && frame->camera == *lockstep_index) window.published(frame->seq);
+      if (published % 30 == 0) report_counts();
+    }
+    pumping = false;
+    show_progress(false);
+    finish_if_done();
+  }
+
+  void finish_if_done() {
+    if (!finished_publishing || !node->ok()) return;
+    const bool drained = !has_terminal || !lockstep_index || window.drained();
+    if (drained) {
+      show_progress(true);
+      node->log().info("done: ", published, " frames published, ", player->missing(), " missing, ", player->corrupt(),
+                       " corrupt");
+      node->shutdown(0);
+    } else if (Clock::now() > end_deadline) {
+      show_progress(true);
+      node->log().error("the last frame never came out of the pipeline (last seen seq ",
+                        window.last_out() ? std::to_string(*window.last_out()) : std::string("none"), ", published ",
+                        window.last_published() ? std::to_string(*window.last_published()) : std::string("none"), ")");
+      node->shutdown(1);
+    }
+  }
+};
+
+template <class T>
+void subscribe_terminal(conbe::rt::Node& node, const std::string& topic, const std::shared_ptr<Replay>& r) {
+  node.subscribe<T>(topic, conbe::rt::Qos::Pipeline, [r](const T& msg) {
+    if (msg.frame().header().frame_id() != r->lockstep_camera) return;
+    r->window.came_out(msg.frame().seq());
+    r->pump();
+    r->finish_if_done();
+  });
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  conbe::rt::Parameters params;
+  params.text("dataset", std::nullopt, "dataset folder or its manifest.yaml (docs/dataset.md)")
+      .text("mode", std::string("realtime"), "realtime | scaled | lockstep")
+      .number("speed", 10.0, 0.01, 1000.0, "x", "scaled mode: dataset seconds per wall second")
+      .flag("loop", false, "start again at the end (stamps and seqs keep increasing)")
+      .texts("cameras", std::vector<std::string>{}, "cameras to publish (default: all of the dataset)")
+      .text("vision_config", std::string(""), "vision.yaml (its vision: block); empty: thesis defaults")
+      .texts("terminal_topics", std::vector<std::string>{"motivation"},
+             "topics whose frames mark a frame as done (lockstep flow control, end of replay)")
+      .text("lockstep_camera", std::string("hand"), "the camera whose frames the terminal topics carry")
+      .integer("window", 8, 1, 31, "frames", "lockstep: frames in flight, below the Pipeline QoS depth (32)")
+      .flag("wait_for_graph", true, "wait until features and terminal topics are connected before starting")
+      .number("wait_timeout_s", 20.0, 0.0, 600.0, "s", "how long to wait for the graph (lockstep fails after it)")
+      .number("end_timeout_s", 10.0, 0.0, 600.0, "s", "how long to wait for the last frame to come out")
+      .flag("progress", true, "a progress line on stderr when it is a terminal");
+  return conbe::rt::run_component("replay", params, argc, argv, [](conbe::rt::Node& node) {
+    const auto& p = node.params();
+    auto r = std::make_shared<Replay>();
+    r->node = &node;
+    const auto mode = conbe::replay::parse_mode(p.get_string("mode"));
+    if (!mode) throw conbe::rt::ConfigError("parameter 'mode': expected realtime, scaled or lockstep, got '" + p.get_string("mode") + "'");
+    r->mode = *mode;
+    r->speed = r->mode == ReplayMode::Scaled ? p.get_double("speed") : 1.0;
+    r->end_timeout_s = p.get_double("end_timeout_s");
+    r->window = conbe::replay::LockstepWindow(static_cast<uint64_t>(p.get_int("window")));
+    r->progress = p.get_bool("progress") && isatty(STDERR_FILENO);
+
+    const auto manifest = conbe::dataset::load_manifest(p.resolve_path(p.get_string("dataset")));
+    const std::string vision_file = p.get_string("vision_config");
+    const auto vision = conbe::vision::load_vision_config_file(vision_file.empty() ? "" : p.resolve_path(vision_file));
+    r->player = std::make_unique<conbe::replay::DatasetPlayer>(manifest, p.get_strings("cameras"), vision, p.get_bool("loop"));
+
+    std::vector<std::string> graph;
+    for (std::size_t i = 0; i < r->player->camera_count(); ++i) {
+      const auto& c = r->player->camera(i);
+      r->publishers.push_back(node.publisher<conbe_msgs::msg::Features>("features/" + c.name, conbe::rt::Qos::Pipeline));
+      if (c.name == p.get_string("lockstep_camera")) {
+        r->lockstep_index = i;
+        r->lockstep_camera = c.frame_id;
+        graph.push_back("features/" + c.name);
+      }
+    }
+    const std::map<std::string, std::function<void(const std::string&)>> terminal_types = {
+        {"motivation", [&](const std::string& t) { subscribe_terminal<conbe_msgs::msg::Motivation>(node, t, r); }},
+        {"dopamine", [&](const std::string& t) { subscribe_terminal<conbe_msgs::msg::Dopamine>(node, t, r); }},
+        {"factors", [&](const std::string& t) { subscribe_terminal<conbe_msgs::msg::Factors>(node, t, r); }},
+        {"emotion", [&](const std::string& t) { subscribe_terminal<conbe_msgs::msg::EmotionState>(node, t, r); }},
+        {"behavior", [&](const std::string& t) { subscribe_terminal<conbe_msgs::msg::BehaviorState>(node, t, r); }},
+    };
+    for (const auto& topic : p.get_strings("terminal_topics")) {
+      const auto base = topic.substr(topic.find_last_of('/') + 1);
+      const auto it = terminal_types.find(base);
+      if (it == terminal_types.end())
+        throw conbe::rt::ConfigError("parameter 'terminal_topics': '" + topic +
+                                     "' is not a topic that carries frames (motivation, dopamine, factors, emotion, behavior)");
+      it->second(topic);
+      graph.push_back(topic);
+      r->has_terminal = true;
+    }
+    if (r->mode == ReplayMode::Lockstep && (!r->has_terminal || !r->lockstep_index))
+      throw conbe::rt::ConfigError("lockstep needs terminal_topics and a lockstep_camera that the dataset has");
+
+    if (p.get_bool("wait_for_graph") && !graph.empty()) {
+      const auto timeout = std::chrono::milliseconds(static_cast<int64_t>(p.get_double("wait_timeout_s") * 1000));
+      node.log().info("waiting for the pipeline (", graph.size(), " topics)");
+      if (!node.wait_for_topics(graph, timeout)) {
+        if (r->mode == ReplayMode::Lockstep) throw std::runtime_error("the pipeline is not connected (wait_timeout_s passed): lockstep cannot run");
+        node.log().warn("the pipeline is not connected yet; playing anyway");
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(300));  // let the remote readers match our writers too
+    }
+    node.log().info("playing '", manifest.name, "' (", r->player->camera_count(), " cameras) in ", p.get_string("mode"),
+                    r->mode == ReplayMode::Scaled ? " x" + std::to_string(r->speed) : std::string(""));
+    r->start = Clock::now();
+    r->last_progress = r->start;
+    node.set_status(conbe::rt::Health::Ok, "playing");
+    node.every(std::chrono::milliseconds(1), [r] { r->pump(); r->finish_if_done(); });
+  });
+}
