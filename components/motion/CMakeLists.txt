@@ -15,8 +15,18 @@ add_library(conbe_motion STATIC
   src/wrist.cpp)
 target_include_directories(conbe_motion PUBLIC include)
 target_link_libraries(conbe_motion PUBLIC Eigen3::Eigen)
+# The Table 4.2 enums are cognition's header-only conbe_classes (its include dir when cognition is
+# not part of a partial configure).
+if(TARGET conbe_classes)
+  target_link_libraries(conbe_motion PUBLIC conbe_classes)
+else()
+  target_include_directories(conbe_motion PUBLIC ${CMAKE_SOURCE_DIR}/components/cognition/include)
+endif()
 
 if(TARGET conbe_runtime AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/main.cpp)
-  add_executable(conbe-motion src/main.cpp src/motion_params.cpp)
-  target_link_libraries(conbe-motion PRIVATE conbe_motion conbe_runtime)
+  add_library(conbe_motion_params STATIC src/motion_params.cpp)
+  target_include_directories(conbe_motion_params PUBLIC src)
+  target_link_libraries(conbe_motion_params PUBLIC conbe_motion conbe_runtime)
+  add_executable(conbe-motion src/main.cpp)
+  target_link_libraries(conbe-motion PRIVATE conbe_motion_params)
 endif()

@@ -4,5 +4,5 @@ conbe_add_gtest(motion_unit_tests
   LIBS conbe_motion
   LABELS unit)
 if(TARGET conbe_eyes)
-  conbe_add_gtest(eyes_unit_tests SOURCES eyes_render_test.cpp LIBS conbe_eyes LABELS unit)
+  conbe_add_gtest(eyes_unit_tests SOURCES eyes_render_test.cpp LIBS conbe_eyes opencv_imgcodecs LABELS unit)
 endif()

@@ -1,6 +1,8 @@
 #pragma once
-// The behaviors and emotions of Table 4.2, in the index order of the Behavior and Emotion topics,
-// and the colour class each behavior is about. (Motion's own copy until a shared header exists.)
+// The behaviors and emotions of Table 4.2 (shared with cognition, conbe/cognition/classes.hpp), the
+// colour class each behavior is about, and the motion primitive it runs.
+
+#include "conbe/cognition/classes.hpp"
 
 #include <cstddef>
 #include <cstdint>
@@ -8,21 +10,10 @@
 
 namespace conbe::motion {
 
-enum class Behavior : uint8_t {
-  LookAroundGreen = 0,
-  InterestGreen = 1,
-  ApproachGreen = 2,
-  CatchGreen = 3,
-  InterestFlesh = 4,
-  LookAroundBlue = 5,
-  AlertBlue = 6,
-  AvoidBlue = 7,
-  AlertFlesh = 8,
-};
-inline constexpr std::size_t kBehaviorCount = 9;
-
-enum class Emotion : uint8_t { Neutral = 0, Hope = 1, Happiness = 2, Sadness = 3, Fear = 4, Disgust = 5 };
-inline constexpr std::size_t kEmotionCount = 6;
+using Behavior = conbe::cognition::Behavior;  // Table 4.2, the shared order of the topics
+using Emotion = conbe::cognition::Emotion;
+using conbe::cognition::kBehaviorCount;
+using conbe::cognition::kEmotionCount;
 
 /// The colour classes of features/{head,hand} (Table 4.1).
 enum class ColorClass : uint8_t { Red = 0, Flesh = 1, Green = 2, Blue = 3 };

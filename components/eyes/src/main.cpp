@@ -1,0 +1,159 @@
+// conbe-eyes: the eye simulator of thesis §3.1.2.
+//   in:  emotion, behavior (Qos::State, latched), features/head (Qos::Pipeline)
+//   out: eyes/image (sensor_msgs/Image, bgr8, both eyes side by side as a viewer sees them; Qos::Sensor)
+//   and, with display: true, one window per LCD (windows: [{name, eye: left|right|pair, x_px, y_px,
+//   fullscreen}]), refreshed at refresh_hz. Before any input: neutral, straight ahead.
+// The image is rendered and published on every input; the eyes' time (blinks) comes from stamps.
+#include "conbe/eyes/eye_renderer.hpp"
+#include "conbe/eyes/eyes_state.hpp"
+#include "conbe/runtime/config.hpp"
+#include "conbe/runtime/node.hpp"
+#include "conbe/runtime/time.hpp"
+
+#include <opencv2/highgui.hpp>
+
+#include <chrono>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace ce = conbe::eyes;
+using conbe_msgs::msg::BehaviorState;
+using conbe_msgs::msg::EmotionState;
+using conbe_msgs::msg::Features;
+
+struct Window {
+  std::string name;
+  std::string eye;  // left, right or pair
+};
+
+std::vector<Window> read_windows(const conbe::rt::ConfigNode& section) {
+  std::vector<Window> out;
+  if (section.is_null()) return {{"conbe eyes", "pair"}};
+  for (const auto& w : section.elements()) {
+    w.expect_only({"name", "eye", "x_px", "y_px", "fullscreen"});
+    Window win{w.get<std::string>("name"), w.get_or<std::string>("eye", "pair")};
+    if (win.eye != "left" && win.eye != "right" && win.eye != "pair") w.fail("eye", "expected left, right or pair");
+    out.push_back(win);
+  }
+  return out;
+}
+
+std::optional<ce::Gaze> blob_gaze(const conbe_msgs::msg::ColorClass& c, const Features& f) {
+  if (!c.present() || c.blobs().empty()) return std::nullopt;
+  return ce::gaze_toward(c.blobs().front().centroid_x(), c.blobs().front().centroid_y(), f.width(), f.height());
+}
+
+std::optional<ce::Target> target_of(unsigned behavior) {
+  if (behavior >= conbe::cognition::kBehaviorCount) return std::nullopt;
+  const auto b = static_cast<conbe::cognition::Behavior>(behavior);
+  using B = conbe::cognition::Behavior;
+  if (b == B::InterestFlesh || b == B::AlertFlesh) return ce::Target::Flesh;
+  return conbe::cognition::is_liking(b) ? ce::Target::Green : ce::Target::Blue;
+}
+
+struct EyesProcess {
+  ce::EyesState state;
+  ce::EyeRenderer renderer;
+  conbe::rt::Publisher<sensor_msgs::msg::Image> pub;
+  std::vector<Window> windows;
+  bool display = false;
+  cv::Mat pair;
+  cv::Mat left;
+  cv::Mat right;
+  builtin_interfaces::msg::Time stamp;
+  uint64_t published = 0;
+
+  void render_and_publish(const builtin_interfaces::msg::Time& t) {
+    stamp = t;
+    const ce::EyesPose pose = state.pose();
+    right = renderer.render(ce::Side::Right, pose);
+    left = renderer.render(ce::Side::Left, pose);
+    cv::hconcat(right, left, pair);
+    sensor_msgs::msg::Image img;
+    img.header().stamp(stamp);
+    img.header().frame_id("eyes");
+    img.height(static_cast<uint32_t>(pair.rows));
+    img.width(static_cast<uint32_t>(pair.cols));
+    img.encoding("bgr8");
+    img.is_bigendian(0);
+    img.step(static_cast<uint32_t>(pair.cols * 3));
+    img.data(std::vector<uint8_t>(pair.data, pair.data + pair.total() * pair.elemSize()));
+    pub.publish(img);
+    ++published;
+  }
+
+  void show() {
+    if (!display) return;
+    for (const auto& w : windows) cv::imshow(w.name, w.eye == "left" ? left : w.eye == "right" ? right : pair);
+    cv::waitKey(1);
+  }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  conbe::rt::Parameters params;
+  params.integer("eye_width_px", 240, 8, 4096, "px", "width of one eye's image (one LCD)");
+  params.integer("eye_height_px", 240, 8, 4096, "px", "height of one eye's image");
+  params.flag("display", false, "show the eyes in windows (the head's LCDs); false: headless, eyes/image only");
+  params.section("windows", false, "windows when display is true: [{name, eye: left|right|pair, x_px, y_px, fullscreen}]");
+  params.number("refresh_hz", 30.0, 1.0, 240.0, "Hz", "window refresh rate (display only)");
+  params.number("min_publish_hz", 2.0, 0.1, 240.0, "Hz", "eyes/image is republished at least this often");
+  params.number("blink_period_s", 4.0, 0.0, 600.0, "s", "time between blinks (stamps); 0: never blink");
+  params.number("blink_duration_s", 0.15, 0.0, 5.0, "s", "how long a blink takes");
+  params.number("gaze_timeout_s", 0.5, 0.0, 60.0, "s", "the gaze returns to the centre after the object is gone this long");
+  params.number("gaze_smoothing", 0.5, 0.01, 1.0, "", "fraction of the way to the object's direction per head frame");
+  return conbe::rt::run_component("eyes", params, argc, argv, [](conbe::rt::Node& node) {
+    const auto& pr = node.params();
+    ce::EyesConfig cfg{pr.get_double("blink_period_s"), pr.get_double("blink_duration_s"),
+                       pr.get_double("gaze_timeout_s"), pr.get_double("gaze_smoothing")};
+    auto p = std::make_shared<EyesProcess>(EyesProcess{
+        ce::EyesState(cfg),
+        ce::EyeRenderer(static_cast<int>(pr.get_int("eye_width_px")), static_cast<int>(pr.get_int("eye_height_px"))),
+        node.publisher<sensor_msgs::msg::Image>("eyes/image", conbe::rt::Qos::Sensor),
+        read_windows(pr.get_section("windows")), pr.get_bool("display"), {}, {}, {}, {}, 0});
+    if (p->display) {
+      const auto section = pr.get_section("windows");
+      const auto nodes = section.is_null() ? std::vector<conbe::rt::ConfigNode>{} : section.elements();
+      for (std::size_t i = 0; i < p->windows.size(); ++i) {
+        const auto& w = p->windows[i];
+        cv::namedWindow(w.name, cv::WINDOW_AUTOSIZE | cv::WINDOW_GUI_NORMAL);
+        if (i < nodes.size()) {
+          cv::moveWindow(w.name, nodes[i].get_or<int>("x_px", 0), nodes[i].get_or<int>("y_px", 0));
+          if (nodes[i].get_or<bool>("fullscreen", false)) {
+            cv::setWindowProperty(w.name, cv::WND_PROP_FULLSCREEN, cv::WINDOW_FULLSCREEN);
+          }
+        }
+        node.log().info("window '", w.name, "' open (", w.eye, ")");
+      }
+    }
+    p->render_and_publish(builtin_interfaces::msg::Time{});
+    p->show();
+
+    node.subscribe<EmotionState>("emotion", conbe::rt::Qos::State, [p](const EmotionState& m) {
+      const auto e = m.expressed() < conbe::cognition::kEmotionCount
+                         ? std::optional<ce::Emotion>(static_cast<ce::Emotion>(m.expressed()))
+                         : std::nullopt;
+      p->state.on_emotion(e, conbe::rt::to_seconds(m.frame().header().stamp()));
+      p->render_and_publish(m.frame().header().stamp());
+    });
+    node.subscribe<BehaviorState>("behavior", conbe::rt::Qos::State, [p](const BehaviorState& m) {
+      p->state.on_target(target_of(m.selected()), conbe::rt::to_seconds(m.frame().header().stamp()));
+      p->render_and_publish(m.frame().header().stamp());
+    });
+    node.subscribe<Features>("features/head", conbe::rt::Qos::Pipeline, [p, &node](const Features& f) {
+      p->state.on_head_frame({blob_gaze(f.green(), f), blob_gaze(f.blue(), f), blob_gaze(f.flesh(), f)},
+                             conbe::rt::to_seconds(f.frame().header().stamp()));
+      p->render_and_publish(f.frame().header().stamp());
+      node.set_value("published", static_cast<double>(p->published));
+    });
+    const auto refresh = std::chrono::nanoseconds(static_cast<int64_t>(1e9 / pr.get_double("refresh_hz")));
+    if (p->display) node.every(refresh, [p] { p->show(); });
+    const auto republish = std::chrono::nanoseconds(static_cast<int64_t>(1e9 / pr.get_double("min_publish_hz")));
+    node.every(republish, [p] { p->render_and_publish(p->stamp); });
+    node.set_status(conbe::rt::Health::Ok, p->display ? "running, windows open" : "running, headless");
+  });
+}

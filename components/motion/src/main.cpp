@@ -1,0 +1,148 @@
+// conbe-motion: the posture and head control of thesis §3.3 and the behaviors of Table 4.2.
+//   in:  behavior, emotion (Qos::State, latched), features/head, features/hand (Qos::Pipeline)
+//   out: joint_targets/arm (arm_joint1..7), joint_targets/head (head_yaw, head_pitch), Qos::Command
+// Targets are computed from the input stamps only (MotionController); each message is published as
+// soon as an input changes it, and republished at min_rate_hz otherwise (a wall-clock timer that only
+// decides when to resend, never what). Each carries the FrameRef of the input it last derived from.
+// Nothing is published before the first input.
+#include "conbe/motion/motion_controller.hpp"
+#include "conbe/runtime/node.hpp"
+#include "conbe/runtime/time.hpp"
+#include "motion_params.hpp"
+
+#include <chrono>
+#include <memory>
+#include <string>
+
+namespace {
+
+namespace cm = conbe::motion;
+using conbe_msgs::msg::BehaviorState;
+using conbe_msgs::msg::EmotionState;
+using conbe_msgs::msg::Features;
+using conbe_msgs::msg::FrameRef;
+using conbe_msgs::msg::JointTargets;
+using Clock = std::chrono::steady_clock;
+
+std::optional<cm::BlobObservation> largest_blob(const conbe_msgs::msg::ColorClass& c, const Features& f) {
+  if (!c.present() || c.blobs().empty()) return std::nullopt;
+  const auto& b = c.blobs().front();
+  return cm::BlobObservation{b.centroid_x(), b.centroid_y(), c.feeling_distance_cm(), static_cast<double>(f.width()),
+                             static_cast<double>(f.height())};
+}
+
+cm::CameraView to_view(const Features& f) {
+  cm::CameraView v;
+  v.classes[static_cast<std::size_t>(cm::ColorClass::Red)] = largest_blob(f.red(), f);
+  v.classes[static_cast<std::size_t>(cm::ColorClass::Flesh)] = largest_blob(f.flesh(), f);
+  v.classes[static_cast<std::size_t>(cm::ColorClass::Green)] = largest_blob(f.green(), f);
+  v.classes[static_cast<std::size_t>(cm::ColorClass::Blue)] = largest_blob(f.blue(), f);
+  return v;
+}
+
+struct Output {
+  conbe::rt::Publisher<JointTargets> pub;
+  std::vector<std::string> names;
+  std::vector<double> last_sent;
+  FrameRef frame;
+  bool has_frame = false;
+  Clock::time_point sent_at{};
+};
+
+struct MotionProcess {
+  cm::MotionController ctl;
+  Output arm;
+  Output head;
+  std::vector<double> arm_torque;
+  std::vector<double> head_torque;
+  uint64_t published = 0;
+
+  void send(Output& out, const std::vector<double>& position, const std::vector<double>& speed,
+            const std::vector<double>& torque) {
+    JointTargets m;
+    m.frame(out.frame);
+    std::vector<eprosima::fastrtps::fixed_string<32>> names;
+    for (const auto& n : out.names) names.push_back(conbe::rt::bounded<32>(n));
+    m.name(names);
+    m.position_rad(position);
+    m.velocity_rad_s(speed);
+    m.torque_limit_ratio(torque);
+    out.pub.publish(m);
+    out.last_sent = position;
+    out.sent_at = Clock::now();
+    ++published;
+  }
+  void send_arm() { send(arm, ctl.arm_position_rad(), ctl.arm_speed_rad_s(), arm_torque); }
+  void send_head() { send(head, ctl.head_position_rad(), ctl.head_speed_rad_s(), head_torque); }
+
+  /// After an input derived from `frame`: publish whatever it changed.
+  void after_input(const FrameRef& frame) {
+    const bool arm_changed = !arm.has_frame || ctl.arm_position_rad() != arm.last_sent;
+    const bool head_changed = !head.has_frame || ctl.head_position_rad() != head.last_sent;
+    if (arm_changed) {
+      arm.frame = frame;
+      arm.has_frame = true;
+      send_arm();
+    }
+    if (head_changed) {
+      head.frame = frame;
+      head.has_frame = true;
+      send_head();
+    }
+  }
+
+  void on_timer(std::chrono::nanoseconds period) {
+    const auto now = Clock::now();
+    if (arm.has_frame && now - arm.sent_at >= period) send_arm();
+    if (head.has_frame && now - head.sent_at >= period) send_head();
+  }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  conbe::rt::Parameters params;
+  cm::declare_motion_parameters(params);
+  return conbe::rt::run_component("motion", params, argc, argv, [](conbe::rt::Node& node) {
+    cm::MotionConfig config = cm::motion_config(node.params());
+    std::vector<double> arm_torque(cm::kArmJointCount, config.arm_torque_limit_ratio);
+    arm_torque.back() = config.finger_torque_limit_ratio;
+    std::vector<double> head_torque(cm::kHeadJointCount, config.head_torque_limit_ratio);
+    auto p = std::make_shared<MotionProcess>(MotionProcess{
+        cm::MotionController(config),
+        Output{node.publisher<JointTargets>("joint_targets/arm", conbe::rt::Qos::Command),
+               cm::MotionConfig::arm_joint_names(), {}, {}, false, {}},
+        Output{node.publisher<JointTargets>("joint_targets/head", conbe::rt::Qos::Command),
+               cm::MotionConfig::head_joint_names(), {}, {}, false, {}},
+        arm_torque, head_torque, 0});
+
+    auto stamp = [](const FrameRef& f) { return conbe::rt::to_seconds(f.header().stamp()); };
+    auto status = [p, &node] {
+      node.set_value("behavior", p->ctl.behavior() ? cm::to_string(*p->ctl.behavior()) : "none");
+      node.set_value("emotion", cm::to_string(p->ctl.emotion()));
+      node.set_value("posture_stage", cm::to_string(p->ctl.last_stage()));
+      node.set_value("published", static_cast<double>(p->published));
+    };
+    node.subscribe<BehaviorState>("behavior", conbe::rt::Qos::State, [p, stamp, status](const BehaviorState& m) {
+      p->ctl.on_behavior(cm::behavior_from_index(m.selected()), stamp(m.frame()));
+      p->after_input(m.frame());
+      status();
+    });
+    node.subscribe<EmotionState>("emotion", conbe::rt::Qos::State, [p, stamp](const EmotionState& m) {
+      p->ctl.on_emotion(cm::emotion_from_index(m.expressed()), stamp(m.frame()));
+      p->after_input(m.frame());
+    });
+    node.subscribe<Features>("features/head", conbe::rt::Qos::Pipeline, [p, stamp](const Features& m) {
+      p->ctl.on_features(cm::Camera::Head, to_view(m), stamp(m.frame()));
+      p->after_input(m.frame());
+    });
+    node.subscribe<Features>("features/hand", conbe::rt::Qos::Pipeline, [p, stamp, status](const Features& m) {
+      p->ctl.on_features(cm::Camera::Hand, to_view(m), stamp(m.frame()));
+      p->after_input(m.frame());
+      status();
+    });
+    const auto period = std::chrono::nanoseconds(static_cast<int64_t>(1e9 / node.params().get_double("min_rate_hz")));
+    node.every(period, [p, period] { p->on_timer(period); });
+    node.set_status(conbe::rt::Health::Ok, "running");
+  });
+}
