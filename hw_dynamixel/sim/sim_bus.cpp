@@ -51,11 +51,6 @@ bool SimBus::vanished(uint8_t id, SimClock::time_point now) const {
   return t >= config_.faults.vanish_at_s && t < config_.faults.vanish_at_s + config_.faults.vanish_for_s;
 }
 
-bool SimBus::chance(double p) {
-  if (p <= 0) return false;
-  return std::uniform_real_distribution<double>(0.0, 1.0)(rng_) < p;
-}
-
 void SimBus::advance(SimClock::time_point now) {
   if (!overheat_done_ && config_.faults.overheat_id >= 0 &&
       std::chrono::duration<double>(now - start_).count() >= config_.faults.overheat_at_s) {
@@ -136,14 +131,20 @@ void SimBus::handle(const Frame& frame, size_t wire_bytes, SimClock::time_point 
     const bool answer = frame.code == static_cast<uint8_t>(Instruction::Ping) ||
                         (frame.code == static_cast<uint8_t>(Instruction::Read) && level >= 1) || level >= 2;
     if (!answer) continue;
-    if (chance(config_.faults.drop_reply_ratio)) {
+    // One fault at most per reply, so every injected fault is one event the host can count.
+    const Faults& f = config_.faults;
+    const double u = std::uniform_real_distribution<double>(0.0, 1.0)(rng_);
+    const bool drop = u < f.drop_reply_ratio;
+    const bool corrupt = !drop && u < f.drop_reply_ratio + f.corrupt_byte_ratio;
+    const bool spurious_error = !drop && !corrupt && u < f.drop_reply_ratio + f.corrupt_byte_ratio + f.error_bit_ratio;
+    if (drop) {
       ++fc.dropped;
       continue;
     }
-    if (chance(config_.faults.error_bit_ratio)) {
+    if (spurious_error) {
       std::vector<uint8_t> bits;
       for (unsigned b = 0; b < 7; ++b)
-        if (config_.faults.error_bits_mask & (1u << b)) bits.push_back(static_cast<uint8_t>(1u << b));
+        if (f.error_bits_mask & (1u << b)) bits.push_back(static_cast<uint8_t>(1u << b));
       if (!bits.empty()) {
         error |= bits[std::uniform_int_distribution<size_t>(0, bits.size() - 1)(rng_)];
         ++fc.error_bits;
@@ -151,7 +152,7 @@ void SimBus::handle(const Frame& frame, size_t wire_bytes, SimClock::time_point 
     }
     Bytes reply;
     if (encode_status(s.id(), error, params, reply) != EncodeResult::Ok) continue;
-    if (chance(config_.faults.corrupt_byte_ratio)) {
+    if (corrupt) {
       const size_t at = std::uniform_int_distribution<size_t>(0, reply.size() - 1)(rng_);
       reply[at] ^= static_cast<uint8_t>(std::uniform_int_distribution<int>(1, 255)(rng_));
       ++fc.corrupted;

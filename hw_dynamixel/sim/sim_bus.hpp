@@ -80,7 +80,6 @@ class SimBus {
   [[nodiscard]] bool vanished(uint8_t id, SimClock::time_point now) const;
   void handle(const Frame& frame, size_t wire_bytes, SimClock::time_point arrival, std::vector<Outgoing>& out);
   [[nodiscard]] double byte_time_s() const { return config_.wire_timing ? 10.0 / config_.baud_bps : 0.0; }
-  [[nodiscard]] bool chance(double p);
 
   SimConfig config_;
   std::vector<SimServo> servos_;

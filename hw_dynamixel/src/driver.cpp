@@ -486,7 +486,10 @@ bool Driver::park(Clock::time_point now) {
     bool all_there = true;
     for (Joint& j : joints_) {
       if (!j.torque_on || !j.responding) continue;
-      if (read_state(j) != TxResult::Ok) continue;
+      if (read_state(j) != TxResult::Ok) {
+        all_there = false;
+        continue;
+      }
       const double goal_rad = servo_to_joint_rad(j, j.goal.position_ticks);
       all_there = all_there && std::fabs(j.reading.position_rad - goal_rad) <= options_.park_tolerance_rad;
     }

@@ -319,5 +319,18 @@ int main(int argc, char** argv) {
     const size_t confirmed = h.driver->deactivate();
     log.info("torque off: ", confirmed, " of ", h.driver->joint_count(), " servos confirmed");
   }
+  if (h.driver) {
+    const hw::BusTotals& t = h.bus->totals();
+    const hw::DriverStats s = h.driver->stats();
+    log.info("bus totals: cycles=", s.cycles, " requests=", t.requests, " sync_writes=", t.sync_writes,
+             " timeouts=", t.timeouts, " checksum_errors=", t.checksum_errors, " error_replies=", t.error_replies,
+             " retries=", t.retries, " stray_replies=", t.stray_replies, " io_errors=", t.io_errors,
+             " targets_accepted=", s.targets_accepted, " targets_rejected=", s.targets_rejected,
+             " targets_clamped=", s.targets_clamped, " watchdog_trips=", s.watchdog_trips,
+             " faults_torque_off=", s.faults_torque_off, " vanish_events=", s.vanish_events,
+             " latency_samples=", h.driver->latency().count(),
+             " latency_p50_ms=", h.driver->latency().quantile_s(0.5) * 1e3,
+             " latency_p99_ms=", h.driver->latency().quantile_s(0.99) * 1e3);
+  }
   return code;
 }

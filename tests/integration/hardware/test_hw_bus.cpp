@@ -1,0 +1,266 @@
+// conbe-hw-dynamixel against conbe-dxl-sim over a real pty (issue 7): start-up checks, clamping,
+// NaN, watchdog, faults, torque off on shutdown, all proved by the simulator's registers.
+#include "bus_rig.hpp"
+#include "conbe/hw_dynamixel/bus_config.hpp"
+
+#include <csignal>
+#include <limits>
+
+using namespace conbe::testing;
+using namespace std::chrono_literals;
+
+namespace {
+const std::vector<std::string> kJoints = {"arm_joint1", "arm_joint2", "arm_joint3", "arm_joint4", "arm_joint5",
+                                          "arm_joint6", "arm_joint7", "head_yaw",   "head_pitch"};
+}
+
+TEST(HwBus, StartUpRefusesAWrongModelWithAClearMessage) {
+  BusRig rig("model_number_overrides: [{id: 3, model_number: 64}]");
+  Process& hw = rig.start_hw({}, false);
+  const auto code = hw.wait(20s);
+  ASSERT_TRUE(code.has_value()) << hw.output();
+  EXPECT_NE(*code, 0);
+  EXPECT_NE(hw.output().find("servo id 3 (arm_joint3) reports model number 64 (RX-64), but the config says DX-117 "
+                             "(model number 117): refusing to drive it"),
+            std::string::npos)
+      << hw.output();
+  // Nothing was powered: no servo has its torque on.
+  for (const auto& s : rig.servos()) EXPECT_EQ(s["torque_enable"], 0) << s["id"];
+}
+
+TEST(HwBus, StartUpRefusesAMissingServo) {
+  BusRig rig("faults: {vanish_id: 9, vanish_at_s: 0}");
+  Process& hw = rig.start_hw({}, false);
+  const auto code = hw.wait(30s);
+  ASSERT_TRUE(code.has_value());
+  EXPECT_NE(*code, 0);
+  EXPECT_NE(hw.output().find("servo id 9 (head_pitch, DX-117) does not answer PING"), std::string::npos) << hw.output();
+}
+
+TEST(HwBus, StartUpSetsReturnDelayAndTorqueOnSoftlyAtThePresentPosition) {
+  BusRig rig("initial_rad: [{id: 1, rad: 0.5}, {id: 8, rad: -0.4}]");
+  rig.start_hw();
+  ASSERT_TRUE(rig.wait_dump([](const nlohmann::json& d) {
+    for (const auto& s : d["servos"]) if (s["torque_enable"] != 1) return false;
+    return true;
+  }, 5s));
+  for (const auto& s : rig.servos()) {
+    EXPECT_EQ(s["return_delay"], 0) << s["id"];  // return_delay_us: 0 written at start-up
+    // The first goal is where the servo was: no jump at power-up.
+    EXPECT_LE(std::abs(s["goal_position"].get<int>() - s["present_position"].get<int>()), 1) << s["id"];
+    EXPECT_EQ(s["goal_position_min_ever"], s["goal_position_max_ever"]) << s["id"];
+  }
+  EXPECT_NEAR(rig.servo("arm_joint1")["goal_joint_rad"].get<double>(), 0.5, kTickRad);
+  EXPECT_NEAR(rig.servo("head_yaw")["goal_joint_rad"].get<double>(), -0.4, kTickRad);
+}
+
+TEST(HwBus, TargetsBeyondTheLimitsNeverReachTheBus) {
+  BusRig rig;
+  rig.start_hw({"watchdog_timeout_s:=1000"});  // one target per joint here: no watchdog hold
+  // joints.yaml: arm_joint1 in [-1.57, 1.57], head_pitch in [-0.50, 0.60], arm_joint7 in [0, 1].
+  rig.publish("arm", {"arm_joint1", "arm_joint7"}, {3.0, -2.0}, 1);
+  rig.publish("head", {"head_pitch"}, {2.5}, 1);
+  ASSERT_TRUE(rig.wait_dump([](const nlohmann::json& d) {
+    for (const auto& s : d["servos"])
+      if (s["joint"] == "arm_joint1" && std::abs(s["present_joint_rad"].get<double>() - 1.57) < 3 * kTickRad) return true;
+    return false;
+  }, 10s)) << rig.servo("arm_joint1");
+  rig.publish("arm", {"arm_joint1"}, {-9.0}, 2);
+  ASSERT_TRUE(rig.wait_dump([](const nlohmann::json& d) {
+    for (const auto& s : d["servos"])
+      if (s["joint"] == "arm_joint1" && s["goal_joint_rad"].get<double>() < 0) return true;
+    return false;
+  }, 5s));
+  const auto d = rig.dump();
+  for (const auto& s : d["servos"]) {
+    if (s["joint"] == "arm_joint1") {
+      EXPECT_NEAR(s["goal_joint_rad"].get<double>(), -1.57, kTickRad);
+      EXPECT_GE(s["goal_joint_rad_min_ever"].get<double>(), -1.57 - kTickRad / 2);
+      EXPECT_LE(s["goal_joint_rad_max_ever"].get<double>(), 1.57 + kTickRad / 2);
+    }
+    if (s["joint"] == "arm_joint7") {
+      EXPECT_GE(s["goal_joint_rad_min_ever"].get<double>(), 0.0 - kTickRad / 2);
+    }
+    if (s["joint"] == "head_pitch") {
+      EXPECT_NEAR(s["goal_joint_rad"].get<double>(), 0.60, kTickRad);
+      EXPECT_LE(s["goal_joint_rad_max_ever"].get<double>(), 0.60 + kTickRad / 2);
+    }
+  }
+}
+
+TEST(HwBus, NanTargetsAreRejectedWhole) {
+  BusRig rig;
+  Process& hw = rig.start_hw();
+  rig.publish("arm", {"arm_joint2", "arm_joint3"}, {0.3, 0.2}, 1);
+  ASSERT_TRUE(rig.wait_dump([](const nlohmann::json& d) {
+    for (const auto& s : d["servos"])
+      if (s["joint"] == "arm_joint3" && std::abs(s["goal_joint_rad"].get<double>() - 0.2) < kTickRad) return true;
+    return false;
+  }, 5s));
+  rig.publish("arm", {"arm_joint2", "arm_joint3"}, {std::numeric_limits<double>::quiet_NaN(), 0.9}, 2);
+  rig.publish("arm", {"arm_joint2", "arm_joint3"}, {0.1, std::numeric_limits<double>::infinity()}, 3);
+  ASSERT_TRUE(hw.wait_for_output("rejected: a value is NaN or infinite", 5s)) << hw.output();
+  std::this_thread::sleep_for(300ms);
+  EXPECT_NEAR(rig.servo("arm_joint2")["goal_joint_rad"].get<double>(), 0.3, kTickRad);
+  EXPECT_NEAR(rig.servo("arm_joint3")["goal_joint_rad"].get<double>(), 0.2, kTickRad);
+  EXPECT_EQ(hw.stop(), 0);
+  EXPECT_EQ(summary_value(hw.output(), "targets_rejected"), 2) << hw.output();
+}
+
+TEST(HwBus, WatchdogTorqueOffWhenTargetsStop) {
+  BusRig rig;
+  Process& hw = rig.start_hw({"watchdog_action:=torque_off", "watchdog_timeout_s:=0.5"});
+  // Head targets keep coming; arm targets stop after one message.
+  rig.publish("arm", {"arm_joint1"}, {0.2}, 1);
+  const auto until = std::chrono::steady_clock::now() + 2s;
+  for (uint64_t seq = 1; std::chrono::steady_clock::now() < until; ++seq) {
+    rig.publish("head", {"head_yaw", "head_pitch"}, {0.1, 0.1}, seq);
+    std::this_thread::sleep_for(50ms);
+  }
+  ASSERT_TRUE(hw.wait_for_output("arm_joint1: no target for", 1s)) << hw.output();
+  const auto d = rig.dump();
+  for (const auto& s : d["servos"]) {
+    const std::string j = s["joint"];
+    const int expected = j.rfind("arm_", 0) == 0 ? 0 : 1;
+    EXPECT_EQ(s["torque_enable"], expected) << j;
+  }
+  // Targets again: torque comes back.
+  rig.publish("arm", {"arm_joint1"}, {0.3}, 2);
+  EXPECT_TRUE(rig.wait_dump([](const nlohmann::json& d) {
+    for (const auto& s : d["servos"]) if (s["joint"] == "arm_joint1") return s["torque_enable"] == 1;
+    return false;
+  }, 3s));
+}
+
+TEST(HwBus, WatchdogHoldStopsWhereItIs) {
+  BusRig rig;
+  Process& hw = rig.start_hw({"watchdog_action:=hold", "watchdog_timeout_s:=0.3"});
+  rig.publish("arm", {"arm_joint4"}, {2.0}, 1);  // a long move at 1 rad/s (joints.yaml)
+  ASSERT_TRUE(hw.wait_for_output("arm_joint4: no target for", 3s)) << hw.output();
+  std::this_thread::sleep_for(300ms);
+  const auto s = rig.servo("arm_joint4");
+  EXPECT_EQ(s["torque_enable"], 1);
+  EXPECT_LT(s["goal_joint_rad"].get<double>(), 1.9);  // it did not carry on to 2.0
+  EXPECT_NEAR(s["goal_joint_rad"].get<double>(), s["present_joint_rad"].get<double>(), 0.1);
+}
+
+TEST(HwBus, TorqueOffOnShutdown) {
+  BusRig rig;
+  Process& hw = rig.start_hw();
+  rig.publish("arm", {"arm_joint1"}, {0.4}, 1);
+  ASSERT_TRUE(rig.wait_dump([](const nlohmann::json& d) {
+    for (const auto& s : d["servos"]) if (s["torque_enable"] != 1) return false;
+    return true;
+  }, 5s));
+  hw.signal(SIGTERM);
+  const auto code = hw.wait(10s);
+  ASSERT_TRUE(code.has_value());
+  EXPECT_EQ(*code, 0) << hw.output();
+  EXPECT_NE(hw.output().find("torque off: 9 of 9 servos confirmed"), std::string::npos) << hw.output();
+  std::this_thread::sleep_for(200ms);
+  for (const auto& s : rig.servos()) EXPECT_EQ(s["torque_enable"], 0) << s["id"];
+}
+
+TEST(HwBus, ParkThenTorqueOffOnSigint) {
+  BusRig rig("initial_rad: [{id: 4, rad: 0.0}]");
+  Process& hw = rig.start_hw({"shutdown_action:=park"});
+  hw.signal(SIGINT);
+  const auto code = hw.wait(15s);
+  ASSERT_TRUE(code.has_value());
+  EXPECT_EQ(*code, 0) << hw.output();
+  EXPECT_NE(hw.output().find("parked"), std::string::npos) << hw.output();
+  std::this_thread::sleep_for(200ms);
+  const double home_rad = conbe::hw::load_joint_limits(source("bringup/config/joints.yaml")).at("arm_joint4").home_rad;
+  const auto s = rig.servo("arm_joint4");
+  EXPECT_NEAR(s["present_joint_rad"].get<double>(), home_rad, 0.06) << s << "\n" << hw.output();
+  EXPECT_EQ(s["torque_enable"], 0);
+}
+
+TEST(HwBus, OverheatingTurnsThatServoOffAndTheRestGoOn) {
+  BusRig rig("faults: {overheat_id: 4, overheat_at_s: 2.0}");
+  Process& hw = rig.start_hw();
+  ASSERT_TRUE(hw.wait_for_output("reports overheating", 10s)) << hw.output();
+  EXPECT_NE(hw.output().find("torque off"), std::string::npos);
+  rig.publish("arm", {"arm_joint1", "arm_joint4"}, {0.5, 1.0}, 1);
+  ASSERT_TRUE(rig.wait_dump([](const nlohmann::json& d) {
+    for (const auto& s : d["servos"])
+      if (s["joint"] == "arm_joint1") return std::abs(s["goal_joint_rad"].get<double>() - 0.5) < kTickRad;
+    return false;
+  }, 5s));
+  const auto s4 = rig.servo("arm_joint4");
+  EXPECT_EQ(s4["torque_enable"], 0);
+  EXPECT_NEAR(s4["goal_joint_rad"].get<double>(), 0.0, 0.05);  // the new target never reached it
+  EXPECT_EQ(rig.servo("arm_joint1")["torque_enable"], 1);
+  EXPECT_TRUE(hw.running());
+}
+
+TEST(HwBus, AVanishedServoIsReportedAndHeldWhileTheRestGoOn) {
+  BusRig rig("faults: {vanish_id: 5, vanish_at_s: 3.0, vanish_for_s: 3.0}");
+  Process& hw = rig.start_hw();
+  ASSERT_TRUE(hw.wait_for_output("servo id 5 (arm_joint5, DX-117) stopped answering", 10s)) << hw.output();
+  rig.publish("arm", {"arm_joint1", "arm_joint5"}, {0.5, 1.0}, 1);
+  ASSERT_TRUE(rig.wait_dump([](const nlohmann::json& d) {
+    for (const auto& s : d["servos"])
+      if (s["joint"] == "arm_joint1") return std::abs(s["present_joint_rad"].get<double>() - 0.5) < 3 * kTickRad;
+    return false;
+  }, 5s));
+  EXPECT_NEAR(rig.servo("arm_joint5")["goal_joint_rad"].get<double>(), 0.0, kTickRad);  // held
+  ASSERT_TRUE(hw.wait_for_output("servo id 5 (arm_joint5, DX-117) answers again", 10s)) << hw.output();
+  EXPECT_TRUE(hw.running());
+}
+
+TEST(HwBus, AdapterEchoIsDiscarded) {
+  BusRig rig("echo: true");
+  rig.start_hw({"echo:=true"});
+  rig.publish("head", {"head_yaw"}, {0.7}, 1);
+  EXPECT_TRUE(rig.wait_dump([](const nlohmann::json& d) {
+    for (const auto& s : d["servos"])
+      if (s["joint"] == "head_yaw") return std::abs(s["present_joint_rad"].get<double>() - 0.7) < 3 * kTickRad;
+    return false;
+  }, 5s)) << rig.servo("head_yaw");
+}
+
+// 5 % of the replies faulty (a third dropped, a third with a flipped byte, a third with a spurious
+// error bit), seeded. Shortened from "a minute of cycles" to 20 s (about 2000 cycles, 18000 READs at
+// 100 Hz) to keep the suite short; CONBE_HW_FAULT_SECONDS=60 runs the full minute.
+TEST(HwBus, FivePercentInjectedFaultsNoCrashEveryFaultCounted) {
+  const char* env = std::getenv("CONBE_HW_FAULT_SECONDS");
+  const int seconds = env ? std::atoi(env) : 20;
+  BusRig rig("", {"--fault-ratio", "0.05", "--seed", "7"});
+  Process& hw = rig.start_hw({"watchdog_timeout_s:=1000"});
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(seconds);
+  uint64_t seq = 0;
+  while (std::chrono::steady_clock::now() < until) {
+    const double a = 0.5 * std::sin(0.5 * static_cast<double>(seq) * 0.05);
+    rig.publish("arm", {"arm_joint1", "arm_joint2", "arm_joint3"}, {a, -a, a}, seq);
+    rig.publish("head", {"head_yaw", "head_pitch"}, {a, 0.5 * a}, seq);
+    ++seq;
+    std::this_thread::sleep_for(50ms);
+    ASSERT_TRUE(hw.running()) << hw.output();
+  }
+  hw.signal(SIGTERM);
+  const auto code = hw.wait(15s);
+  ASSERT_TRUE(code.has_value());
+  EXPECT_EQ(*code, 0) << hw.output();
+  std::this_thread::sleep_for(200ms);
+  const auto d = rig.dump();
+  const double dropped = d["faults"]["dropped"], corrupted = d["faults"]["corrupted"], error_bits = d["faults"]["error_bits"];
+  const std::string out = hw.output();
+  const double cycles = summary_value(out, "cycles"), requests = summary_value(out, "requests");
+  const double timeouts = summary_value(out, "timeouts"), checksum = summary_value(out, "checksum_errors");
+  const double error_replies = summary_value(out, "error_replies");
+  std::cout << "[ faults   ] " << seconds << " s, " << cycles << " cycles, " << requests << " requests; injected: "
+            << dropped << " dropped, " << corrupted << " corrupted, " << error_bits << " error bits; counted: "
+            << timeouts << " timeouts, " << checksum << " checksum errors, " << error_replies << " error replies, "
+            << summary_value(out, "retries") << " retries, " << summary_value(out, "stray_replies") << " stray\n";
+  EXPECT_GT(cycles, seconds * 50.0);
+  const double injected = dropped + corrupted + error_bits;
+  EXPECT_GT(injected, 0.03 * requests);
+  // Every injected fault is seen: a dropped reply is a timeout; a flipped byte a checksum error (or a
+  // timeout when it hit the header); a spurious error bit an error reply. Timeouts from a loaded
+  // machine may come on top, never fewer.
+  EXPECT_GE(timeouts, dropped);
+  EXPECT_GE(timeouts + checksum, dropped + corrupted);
+  EXPECT_GE(error_replies, error_bits);
+  for (const auto& s : d["servos"]) EXPECT_EQ(s["torque_enable"], 0) << s["id"];
+}
