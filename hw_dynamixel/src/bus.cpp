@@ -105,7 +105,12 @@ TxResult Bus::transact(uint8_t id, const Bytes& packet, size_t reply_params, Rep
         break;
       }
       if (frame.id != id) {
+        // A late answer to an earlier request (its deadline passed): still count what it reports.
         ++totals_.stray_replies;
+        if (frame.code != 0) {
+          ++servo(frame.id).counters.error_replies;
+          ++totals_.error_replies;
+        }
         continue;
       }
       if (frame.params.size() != reply_params) {
