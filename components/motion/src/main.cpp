@@ -91,10 +91,13 @@ struct MotionProcess {
     }
   }
 
+  /// Runs every period / 2: resends what has not been sent for (nearly) a period, so the idle rate is
+  /// the minimum rate and no gap exceeds 1.5 periods.
   void on_timer(std::chrono::nanoseconds period) {
     const auto now = Clock::now();
-    if (arm.has_frame && now - arm.sent_at >= period) send_arm();
-    if (head.has_frame && now - head.sent_at >= period) send_head();
+    const auto due = period - period / 20;
+    if (arm.has_frame && now - arm.sent_at >= due) send_arm();
+    if (head.has_frame && now - head.sent_at >= due) send_head();
   }
 };
 
@@ -142,7 +145,7 @@ int main(int argc, char** argv) {
       status();
     });
     const auto period = std::chrono::nanoseconds(static_cast<int64_t>(1e9 / node.params().get_double("min_rate_hz")));
-    node.every(period, [p, period] { p->on_timer(period); });
+    node.every(period / 2, [p, period] { p->on_timer(period); });
     node.set_status(conbe::rt::Health::Ok, "running");
   });
 }
