@@ -147,7 +147,9 @@ TEST(CameraComponent, PublishesFeaturesFromAFileAndRecordsADataset) {
   std::this_thread::sleep_for(500ms);
   const auto d = recorder.dopamine();
   EXPECT_GE(d.size(), 5u) << camera.output();  // the first frames may go before discovery completes
-  if (!d.empty()) EXPECT_EQ(d.back().frame().header().frame_id(), "hand_camera");
+  if (!d.empty()) {
+    EXPECT_EQ(d.back().frame().header().frame_id(), "hand_camera");
+  }
   std::ifstream manifest(dir.file("rec") + "/manifest.yaml");
   std::stringstream text;
   text << manifest.rdbuf();

@@ -14,7 +14,7 @@ using namespace std::chrono_literals;
 
 namespace {
 
-struct Run {
+struct PipelineRun {
   std::vector<conbe_msgs::msg::Dopamine> dopamine;
   std::vector<conbe_msgs::msg::Motivation> motivation;
   std::string replay_output;
@@ -38,7 +38,7 @@ class ReplayPipeline : public ::testing::Test {
   }
   static void TearDownTestSuite() { dir_.reset(); }
 
-  Run run(const std::vector<std::string>& replay_args) {
+  PipelineRun run(const std::vector<std::string>& replay_args) {
     recorder_.clear();
     conbe::testing::Process dopamine({conbe::testing::bin("conbe-dopamine")});
     conbe::testing::Process motivation({conbe::testing::bin("conbe-motivation")});
@@ -50,13 +50,13 @@ class ReplayPipeline : public ::testing::Test {
     EXPECT_EQ(code, 0) << replay.output();
     EXPECT_TRUE(recorder_.wait_for_motivation(static_cast<std::size_t>(frames_), 10s));
     std::this_thread::sleep_for(200ms);
-    Run r{recorder_.dopamine(), recorder_.motivation(), replay.output()};
+    PipelineRun r{recorder_.dopamine(), recorder_.motivation(), replay.output()};
     dopamine.stop();
     motivation.stop();
     return r;
   }
 
-  static void expect_identical(const Run& a, const Run& b, const char* what) {
+  static void expect_identical(const PipelineRun& a, const PipelineRun& b, const char* what) {
     ASSERT_EQ(a.motivation.size(), b.motivation.size()) << what;
     ASSERT_EQ(a.dopamine.size(), b.dopamine.size()) << what;
     for (std::size_t i = 0; i < a.dopamine.size(); ++i) {
@@ -85,7 +85,7 @@ std::unique_ptr<conbe::testing::TempDir> ReplayPipeline::dir_;
 long ReplayPipeline::frames_ = 0;
 
 TEST_F(ReplayPipeline, RealtimeScaledAndLockstepAreBitIdentical) {
-  const Run lockstep = run({"mode:=lockstep"});
+  const PipelineRun lockstep = run({"mode:=lockstep"});
   ASSERT_EQ(lockstep.motivation.size(), static_cast<std::size_t>(frames_)) << lockstep.replay_output;
   for (std::size_t i = 0; i < lockstep.motivation.size(); ++i) {
     EXPECT_EQ(lockstep.motivation[i].frame().seq(), i);  // nothing lost, in order
@@ -96,9 +96,9 @@ TEST_F(ReplayPipeline, RealtimeScaledAndLockstepAreBitIdentical) {
   EXPECT_GT(lockstep.motivation.back().value(), 0.2);
   EXPECT_TRUE(lockstep.motivation.back().value_positive());
 
-  const Run scaled = run({"mode:=scaled", "speed:=10"});
+  const PipelineRun scaled = run({"mode:=scaled", "speed:=10"});
   expect_identical(lockstep, scaled, "x10 vs lockstep");
-  const Run realtime = run({"mode:=realtime"});
+  const PipelineRun realtime = run({"mode:=realtime"});
   expect_identical(lockstep, realtime, "realtime vs lockstep");
 }
 

@@ -33,6 +33,8 @@ struct Case {
   double w, zeta;
 };
 
+void PrintTo(const Case& c, std::ostream* os) { *os << "omega_n=" << c.w << " zeta=" << c.zeta; }
+
 class StepResponse : public ::testing::TestWithParam<Case> {};
 
 TEST_P(StepResponse, ClosedFormMatchesNumericToOneMillionth) {

@@ -21,6 +21,8 @@ struct Variant {
   bool distractors;
 };
 
+void PrintTo(const Variant& v, std::ostream* os) { *os << v.name; }
+
 class AgainstTruth : public ::testing::TestWithParam<Variant> {};
 
 TEST_P(AgainstTruth, RatiosCentroidsAndDistances) {
