@@ -56,7 +56,7 @@ Timing median(std::vector<Timing> v) {
   return v[v.size() / 2];
 }
 
-Eigen::MatrixXd random_data(int n, int dim, uint64_t seed) {
+Eigen::MatrixXd uniform_samples(int n, int dim, uint64_t seed) {
   som::Random r(seed);
   Eigen::MatrixXd d(n, dim);
   for (int i = 0; i < n; ++i)
@@ -145,7 +145,7 @@ int main(int argc, char** argv) {
     som::Som map(som::Grid(static_cast<std::size_t>(n), static_cast<std::size_t>(n)), 7);
     som::Random r(3);
     map.randomize(r);
-    const Eigen::MatrixXd q = random_data(20000, 7, 9);
+    const Eigen::MatrixXd q = uniform_samples(20000, 7, 9);
     std::size_t sink = 0;
     const Timing t = timed([&] {
       for (Eigen::Index i = 0; i < q.rows(); ++i) sink += map.bmu(q.row(i).transpose());
@@ -155,7 +155,7 @@ int main(int argc, char** argv) {
   }
 
   // 3. Beside kohonen.
-  const Eigen::MatrixXd data = random_data(samples, 7, 2026);
+  const Eigen::MatrixXd data = uniform_samples(samples, 7, 2026);
   const std::size_t updates = static_cast<std::size_t>(rlen) * static_cast<std::size_t>(samples);
   std::printf("== %dx%d map, %d random 7-D samples, %zu updates (rlen %d)\n", size, size, samples, updates, rlen);
   som::TrainingOptions opt;

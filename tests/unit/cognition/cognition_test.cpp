@@ -179,6 +179,22 @@ TEST(CognitionMaps, EveryPatternHasItsOwnBmuAndLabel) {
   }
 }
 
+TEST(CognitionMaps, HexagonalMapsAlsoSeparateEveryPattern) {
+  MapConfig cfg;
+  cfg.topology = som::Topology::Hexagonal;
+  for (const PatternSet& p : {behavior_patterns(), emotion_patterns()}) {
+    const auto map = Cognition::train_map(p, cfg, 3);
+    std::set<std::size_t> bmus;
+    for (Eigen::Index i = 0; i < p.values.rows(); ++i) {
+      const std::size_t b = map.som.bmu(p.values.row(i).transpose());
+      bmus.insert(b);
+      EXPECT_EQ(map.labels[b], i);
+    }
+    EXPECT_EQ(bmus.size(), static_cast<std::size_t>(p.values.rows()));
+    EXPECT_LT(som::quantization_error(map.som, p.values), 0.01);
+  }
+}
+
 // Gaussian noise of 0.05 on the normalised inputs: at least 95 % classified right, on both maps.
 TEST(CognitionMaps, NoisyCopiesAreClassifiedAtLeast95PercentRight) {
   const Cognition& c = thesis_cognition();
