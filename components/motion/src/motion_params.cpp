@@ -87,6 +87,9 @@ std::vector<JointLimit> load_joints(const std::string& path) {
     l.max_rad = j.get_in("max_rad", l.min_rad, 6.3);
     l.max_velocity_rad_s = j.get_in("max_velocity_rad_s", 1e-6, 100.0);
     l.home_rad = j.get_in("home_rad", l.min_rad, l.max_rad);
+    for (const auto& seen : out) {
+      if (seen.name == l.name) j.fail("name", "joint '" + l.name + "' listed twice");
+    }
     out.push_back(l);
   }
   return out;

@@ -6,3 +6,6 @@ conbe_add_gtest(motion_unit_tests
 if(TARGET conbe_eyes)
   conbe_add_gtest(eyes_unit_tests SOURCES eyes_render_test.cpp LIBS conbe_eyes opencv_imgcodecs LABELS unit)
 endif()
+if(TARGET conbe_motion_params)
+  conbe_add_gtest(motion_config_tests SOURCES motion_config_test.cpp LIBS conbe_motion_params conbe_test_support LABELS unit)
+endif()
