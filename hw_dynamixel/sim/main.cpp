@@ -2,16 +2,19 @@
 // servos, not a DDS component.
 //
 //   conbe-dxl-sim [--config dxl_sim.yaml] [--bus hw_dynamixel.yaml] [--link PATH] [--dump PATH]
-//                 [--dump-period S] [--seed N] [--fault-ratio R]
+//                 [--dump-period S] [--seed N] [--fault-ratio R] [--rt-priority P]
 //
 // Prints "conbe-dxl-sim: serving N servos on /dev/pts/K" once the port is ready; --link makes PATH a
 // symlink to it (removed at exit). --dump writes every servo's control table and fault counters as
 // JSON (atomically, every --dump-period seconds, and at exit). --fault-ratio R splits R evenly over
-// dropped replies, corrupted bytes and error bits. SIGINT/SIGTERM: final dump, clean exit.
+// dropped replies, corrupted bytes and error bits. --rt-priority P asks for SCHED_FIFO P (best effort) so
+// the reply timing holds on a loaded machine. SIGINT/SIGTERM: final dump, clean exit.
 #include "sim_bus.hpp"
 #include "pty.hpp"
 
 #include <poll.h>
+#include <sched.h>
+#include <sys/prctl.h>
 #include <signal.h>
 #include <sys/signalfd.h>
 #include <time.h>
@@ -35,6 +38,7 @@ struct Options {
   double dump_period_s = 0.1;
   std::optional<uint64_t> seed;
   std::optional<double> fault_ratio;
+  int rt_priority = 0;
 };
 
 Options parse(int argc, char** argv) {
@@ -52,9 +56,10 @@ Options parse(int argc, char** argv) {
     else if (a == "--dump-period") o.dump_period_s = std::stod(value());
     else if (a == "--seed") o.seed = std::stoull(value());
     else if (a == "--fault-ratio") o.fault_ratio = std::stod(value());
+    else if (a == "--rt-priority") o.rt_priority = std::stoi(value());
     else if (a == "--help" || a == "-h") {
       std::cout << "conbe-dxl-sim [--config FILE] [--bus FILE] [--link PATH] [--dump PATH] [--dump-period S] "
-                   "[--seed N] [--fault-ratio R]\n";
+                   "[--seed N] [--fault-ratio R] [--rt-priority P]\n";
       std::exit(0);
     } else {
       throw std::invalid_argument("unknown argument '" + a + "'");
@@ -99,6 +104,15 @@ int run(const Options& o) {
   const int sfd = signalfd(-1, &mask, SFD_CLOEXEC);
   if (sfd < 0) throw std::runtime_error(std::string("signalfd: ") + std::strerror(errno));
 
+  // Wire timing needs precise wake-ups: no timer slack, and a real-time class when asked (best effort).
+  prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);
+  if (o.rt_priority > 0) {
+    sched_param sp{};
+    sp.sched_priority = o.rt_priority;
+    if (sched_setscheduler(0, SCHED_FIFO, &sp) != 0)
+      std::cerr << "conbe-dxl-sim: SCHED_FIFO " << o.rt_priority << " refused (" << std::strerror(errno)
+                << "), running without it" << std::endl;
+  }
   conbe::hw::sim::Pty pty;
   const auto start = SimClock::now();
   conbe::hw::sim::SimBus bus(setup.servos, setup.config, start);

@@ -18,6 +18,10 @@
 #include "conbe/runtime/node.hpp"
 #include "conbe/runtime/time.hpp"
 
+#include <pthread.h>
+#include <sched.h>
+#include <sys/prctl.h>
+
 #include <atomic>
 #include <filesystem>
 #include <fstream>
@@ -52,6 +56,7 @@ rt::Parameters declare() {
   p.text("latency_log", std::string(""), "CSV of (topic, frame_seq, source_publish_time_ns, write_time_ns); empty: none");
   p.number("state_publish_rate_hz", 100.0, 1.0, 1000.0, "Hz", "joint_states rate (latest cycle's readings)");
   p.number("servo_states_rate_hz", 10.0, 0.1, 1000.0, "Hz", "servo_states rate");
+  p.integer("rt_priority", 0, 0, 99, "", "SCHED_FIFO priority of the bus cycle thread (best effort); 0 = normal");
   p.section("servos", true, "the chain: [{joint, id, model, offset_rad, direction, min_rad, max_rad, ...}]");
   return p;
 }
@@ -87,7 +92,16 @@ std::unique_ptr<hw::SerialPort> open_port(const std::string& device, double baud
   }
 }
 
-void cycle_loop(Hardware& h, double rate_hz, const rt::Logger& log) {
+void cycle_loop(Hardware& h, double rate_hz, int rt_priority, const rt::Logger& log) {
+  // Reply deadlines are a few hundred microseconds: wake up on time (no timer slack; optionally a
+  // real-time class, best effort: refused without CAP_SYS_NICE, which is fine).
+  prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);
+  if (rt_priority > 0) {
+    sched_param sp{};
+    sp.sched_priority = rt_priority;
+    if (pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp) != 0)
+      log.warn("SCHED_FIFO ", rt_priority, " refused for the bus thread: running without it");
+  }
   const auto period = hw::to_duration(1.0 / rate_hz);
   auto next = std::chrono::steady_clock::now();
   while (!h.stop) {
@@ -306,7 +320,8 @@ int main(int argc, char** argv) {
         node.set_status(rt::Health::Ok, "running");
     });
 
-    h.thread = std::thread(cycle_loop, std::ref(h), p.get_double("cycle_rate_hz"), std::cref(log));
+    h.thread = std::thread(cycle_loop, std::ref(h), p.get_double("cycle_rate_hz"),
+                           static_cast<int>(p.get_int("rt_priority")), std::cref(log));
   });
 
   // spin() has returned (signal, shutdown or error) and the Node is gone: leave the arm safe.
