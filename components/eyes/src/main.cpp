@@ -13,6 +13,7 @@
 #include <opencv2/highgui.hpp>
 
 #include <chrono>
+#include <cstdlib>
 #include <memory>
 #include <string>
 #include <vector>
@@ -116,6 +117,11 @@ int main(int argc, char** argv) {
         node.publisher<sensor_msgs::msg::Image>("eyes/image", conbe::rt::Qos::Sensor),
         read_windows(pr.get_section("windows")), pr.get_bool("display"), {}, {}, {}, {}, 0});
     if (p->display) {
+      const char* x = std::getenv("DISPLAY");
+      const char* wayland = std::getenv("WAYLAND_DISPLAY");
+      if ((x == nullptr || *x == '\0') && (wayland == nullptr || *wayland == '\0')) {
+        throw conbe::rt::ConfigError("display: true needs a display, but $DISPLAY is empty (use display:=false for headless)");
+      }
       const auto section = pr.get_section("windows");
       const auto nodes = section.is_null() ? std::vector<conbe::rt::ConfigNode>{} : section.elements();
       for (std::size_t i = 0; i < p->windows.size(); ++i) {

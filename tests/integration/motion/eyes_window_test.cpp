@@ -162,6 +162,12 @@ TEST_F(Eyes, WindowsOpenUnderXvfbAndAScreenshotShowsTheEyes) {
   EXPECT_EQ(eyes.stop(), 0) << eyes.output();
 }
 
+TEST_F(Eyes, DisplayWithoutAnXServerIsAConfigurationError) {
+  Process eyes({bin("conbe-eyes"), "--params", kConfig, "display:=true"}, {{"DISPLAY", ""}, {"WAYLAND_DISPLAY", ""}});
+  EXPECT_EQ(eyes.wait(20s), 2) << eyes.output();
+  EXPECT_NE(eyes.output().find("$DISPLAY is empty"), std::string::npos) << eyes.output();
+}
+
 TEST_F(Eyes, HeadlessPublishesTheImageWithoutADisplay) {
   Process eyes({bin("conbe-eyes"), "--params", kConfig}, {{"DISPLAY", ""}});
   conbe::testing::TestNode t("eyes_headless");
