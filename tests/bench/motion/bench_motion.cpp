@@ -1,11 +1,13 @@
 // conbe-bench-motion [frames]: prints
 //   1. the posture search time per target: the 81 shoulder x elbow candidates alone, and a whole
 //      solve() that ends in the shoulder stage (1 + 9 + 81 candidates);
-//   2. the controller's (library) rate for 30 Hz frames of both cameras while catching;
+//   2. the controller's (library) rate for 30 Hz frames of both cameras while catching, and the eyes'
+//      render time;
 //   3. conbe-motion as a process: lockstep (one features/head frame, wait for the joint_targets/head
 //      that carries its FrameRef), giving the sustained rate and the input-to-output latency, then a
 //      flood (frames as fast as they can be written) and how many targets arrived (joint_targets is
 //      Qos::Command, keep-last 1: a reader slower than the writer sees only the newest, by design).
+#include "conbe/eyes/eye_renderer.hpp"
 #include "conbe/motion/motion_controller.hpp"
 #include "conbe/runtime/node.hpp"
 #include "conbe/runtime/time.hpp"
@@ -86,6 +88,21 @@ void bench_controller() {
   const double s = std::chrono::duration<double>(Clock::now() - a).count();
   std::printf("controller (library, catch, both cameras): %.0f frames/s (%.1f us per frame of 2 inputs)\n",
               frames / s, 1e6 * s / frames);
+}
+
+void bench_eyes() {
+  const conbe::eyes::EyeRenderer r(240, 240);
+  std::vector<double> us;
+  double sink = 0;
+  for (int i = 0; i < 600; ++i) {
+    const conbe::eyes::EyesPose pose{static_cast<conbe::eyes::Emotion>(i % 6), {std::sin(i * 0.1), 0.3}, 0.0};
+    const auto a = Clock::now();
+    const cv::Mat img = r.render_pair(pose);
+    us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - a).count());
+    sink += img.at<cv::Vec3b>(0, 0)[0];
+  }
+  std::printf("eyes: render_pair 480x240 (two 240x240 eyes): median %.0f us, p99 %.0f us  [%.0f]\n",
+              percentile(us, 0.5), percentile(us, 0.99), sink * 0);
 }
 
 conbe_msgs::msg::Features head_frame(uint64_t seq) {
@@ -195,6 +212,7 @@ int main(int argc, char** argv) {
   const int frames = argc > 1 ? std::max(10, std::atoi(argv[1])) : 3000;
   bench_posture();
   bench_controller();
+  bench_eyes();
   bench_process(frames);
   return 0;
 }
