@@ -70,6 +70,8 @@ class SimBus {
   [[nodiscard]] nlohmann::json dump(SimClock::time_point now) const;
   [[nodiscard]] size_t size() const { return servos_.size(); }
   [[nodiscard]] const SimServo& servo(size_t i) const { return servos_[i]; }
+  [[nodiscard]] SimServo& servo(size_t i) { return servos_[i]; }  // tests reach into a servo's table
+  [[nodiscard]] uint64_t sync_writes() const { return sync_writes_; }
 
  private:
   struct Entry {

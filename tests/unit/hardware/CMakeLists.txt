@@ -2,6 +2,10 @@ conbe_add_gtest(test_hw_protocol1
   SOURCES test_protocol1.cpp test_frame_parser.cpp test_error_bits.cpp
   LIBS conbe_hw_dynamixel
   LABELS unit)
+conbe_add_gtest(test_hw_driver
+  SOURCES test_driver.cpp test_bus_config.cpp
+  LIBS conbe_hw_dynamixel conbe_dxl_sim
+  LABELS unit)
 conbe_add_gtest(test_hw_servo_model
   SOURCES test_servo_model.cpp test_serial_port.cpp
   LIBS conbe_hw_dynamixel

@@ -1,0 +1,48 @@
+#pragma once
+// An in-memory transport to a SimBus without wire timing: every reply is there as soon as the
+// request is written, so the driver's logic can be tested fast and deterministically. A hook runs
+// after the Nth write (to make a target arrive in the middle of a cycle).
+
+#include "conbe/hw_dynamixel/transport.hpp"
+#include "sim_bus.hpp"
+
+#include <deque>
+#include <functional>
+
+namespace conbe::hw::testing {
+
+class SimTransport final : public Transport {
+ public:
+  explicit SimTransport(sim::SimBus& bus) : bus_(bus) {}
+  IoResult write_all(std::span<const uint8_t> bytes, Clock::time_point) override {
+    ++writes_;
+    for (const sim::Outgoing& o : bus_.receive(bytes, Clock::now())) rx_.insert(rx_.end(), o.bytes.begin(), o.bytes.end());
+    if (hook_ && writes_ == hook_at_) hook_();
+    return IoResult::Ok;
+  }
+  IoResult read_some(std::span<uint8_t> buffer, size_t& received, Clock::time_point) override {
+    received = 0;
+    while (!rx_.empty() && received < buffer.size()) {
+      buffer[received++] = rx_.front();
+      rx_.pop_front();
+    }
+    return received > 0 ? IoResult::Ok : IoResult::Timeout;
+  }
+  void discard_input() override { rx_.clear(); }
+  [[nodiscard]] double baud_bps() const override { return 1e6; }
+
+  void on_write(uint64_t n, std::function<void()> hook) {
+    hook_at_ = writes_ + n;
+    hook_ = std::move(hook);
+  }
+  [[nodiscard]] uint64_t writes() const { return writes_; }
+
+ private:
+  sim::SimBus& bus_;
+  std::deque<uint8_t> rx_;
+  uint64_t writes_ = 0;
+  uint64_t hook_at_ = 0;
+  std::function<void()> hook_;
+};
+
+}  // namespace conbe::hw::testing

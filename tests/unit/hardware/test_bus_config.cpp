@@ -1,0 +1,47 @@
+// The bus config and joints.yaml: the defaults parse, and every mistake names file, line and key.
+#include "conbe/hw_dynamixel/bus_config.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace conbe::hw;
+
+namespace {
+std::string error_of(const std::string& yaml) {
+  try {
+    (void)parse_servos(YAML::Load(yaml)["servos"], "hw.yaml");
+  } catch (const BusConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(BusConfig, DefaultFilesParse) {
+  const auto servos = load_servos(std::string(CONBE_SOURCE_DIR) + "/bringup/config/hw_dynamixel.yaml");
+  ASSERT_EQ(servos.size(), 9u);
+  for (int i = 0; i < 7; ++i) {
+    EXPECT_EQ(servos[i].id, i + 1);
+    EXPECT_EQ(servos[i].model->name, "DX-117");  // §3.1.1.1
+  }
+  EXPECT_EQ(servos[7].joint, "head_yaw");
+  EXPECT_EQ(servos[7].model->name, "RX-64");  // §3.1.2.1
+  EXPECT_EQ(servos[8].joint, "head_pitch");
+  EXPECT_EQ(servos[8].model->name, "DX-117");
+  const auto limits = load_joint_limits(std::string(CONBE_SOURCE_DIR) + "/bringup/config/joints.yaml");
+  for (const auto& s : servos) EXPECT_TRUE(limits.count(s.joint)) << s.joint;
+}
+
+TEST(BusConfig, ErrorsNameFileLineAndKey) {
+  EXPECT_EQ(error_of("servos:\n  - {joint: a, id: 1, model: AX-12}\n"),
+            "hw.yaml:2: key 'servos[0].model': expected one of DX-117, RX-64, got 'AX-12'");
+  EXPECT_EQ(error_of("servos:\n  - {joint: a, id: 300, model: DX-117}\n"),
+            "hw.yaml:2: key 'servos[0].id': expected an integer in [0, 253], got '300'");
+  EXPECT_EQ(error_of("servos:\n  - {joint: a, id: 1, model: DX-117}\n  - {joint: b, id: 1, model: DX-117}\n"),
+            "hw.yaml:3: key 'servos[1].id': id 1 used twice");
+  EXPECT_EQ(error_of("servos:\n  - {joint: a, id: 1, model: DX-117, direction: 2}\n"),
+            "hw.yaml:2: key 'servos[0].direction': expected 1 or -1, got '2'");
+  EXPECT_EQ(error_of("servos:\n  - {joint: a, id: 1, model: DX-117, colour: red}\n"),
+            "hw.yaml:2: key 'servos[0].colour': unknown key");
+  EXPECT_NE(error_of("servos:\n  - {id: 1, model: DX-117}\n").find("key 'servos[0].joint': missing"), std::string::npos);
+  EXPECT_NE(error_of("servos: []\n").find("expected a non-empty list"), std::string::npos);
+}

@@ -1,0 +1,285 @@
+// The driver's logic against an in-memory simulated bus: start-up checks, soft start, clamping,
+// rejected targets, the next free slot, watchdog, faults, vanish, latency, torque off.
+#include "conbe/hw_dynamixel/driver.hpp"
+#include "conbe/hw_dynamixel/error_bits.hpp"
+#include "sim_transport.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <thread>
+
+using namespace conbe::hw;
+using namespace std::chrono_literals;
+
+namespace {
+
+std::vector<ServoConfig> chain() {
+  const std::string yaml = R"(
+servos:
+  - {joint: arm_joint1, id: 1, model: DX-117}
+  - {joint: arm_joint2, id: 2, model: DX-117, direction: -1, offset_rad: 0.1}
+  - {joint: head_yaw, id: 8, model: RX-64, max_rad: 1.0}
+)";
+  return parse_servos(YAML::Load(yaml)["servos"], "test.yaml");
+}
+
+std::map<std::string, JointLimits> limits() {
+  return {{"arm_joint1", {-1.5, 1.5, 1.0, 0.2}}, {"arm_joint2", {-1.0, 1.2, 1.0, -0.3}}, {"head_yaw", {-1.4, 1.4, 2.0, 0.0}}};
+}
+
+struct Rig {
+  explicit Rig(sim::SimConfig cfg = {}, DriverOptions o = {}) : sim(chain(), with_no_timing(cfg), Clock::now()), port(sim),
+      bus(port, BusOptions{false, 0.0, 2}), driver(bus, chain(), limits(), o, [this] { return wall_ns; }) {}
+  static sim::SimConfig with_no_timing(sim::SimConfig c) {
+    c.wire_timing = false;
+    return c;
+  }
+  const ControlTable& table(uint8_t id) {
+    for (size_t i = 0; i < sim.size(); ++i)
+      if (sim.servo(i).id() == id) return sim.servo(i).table();
+    throw std::runtime_error("no servo");
+  }
+  uint16_t goal(uint8_t id) { return read_register(table(id), reg::kGoalPosition); }
+  void start() {
+    std::string m;
+    ASSERT_EQ(driver.configure(m), StartResult::Ok) << m;
+    ASSERT_EQ(driver.activate(Clock::now(), m), StartResult::Ok) << m;
+  }
+  sim::SimBus sim;
+  conbe::hw::testing::SimTransport port;
+  Bus bus;
+  int64_t wall_ns = 1'000'000'000;
+  Driver driver;
+};
+
+TargetCommand cmd(std::vector<std::string> names, std::vector<double> pos, uint64_t seq = 1, int64_t t_ns = 0) {
+  TargetCommand c;
+  c.names = std::move(names);
+  c.position_rad = std::move(pos);
+  c.frame_seq = seq;
+  c.source_publish_time_ns = t_ns;
+  return c;
+}
+
+const ServoModel& dx() { return *find_model("DX-117"); }
+
+}  // namespace
+
+TEST(Driver, ConfigureSetsReturnDelayAndActivateHoldsWhereTheServosAre) {
+  sim::SimConfig c;
+  c.initial_rad = {{1, 0.4}};
+  Rig rig(c);
+  rig.start();
+  EXPECT_EQ(rig.table(1)[reg::kReturnDelay.address], 0);
+  EXPECT_DOUBLE_EQ(rig.bus.return_delay_s(1), 0.0);
+  for (uint8_t id : {1, 2, 8}) {
+    EXPECT_EQ(rig.table(id)[reg::kTorqueEnable.address], 1) << int(id);
+    EXPECT_NEAR(rig.goal(id), read_register(rig.table(id), reg::kPresentPosition), 1) << int(id);
+  }
+  EXPECT_NEAR(dx().position_rad(rig.goal(1)), 0.4, dx().rad_per_tick());
+}
+
+TEST(Driver, ConfigureRefusesAWrongModel) {
+  sim::SimConfig c;
+  c.model_number_overrides = {{8, 117}};
+  Rig rig(c);
+  std::string m;
+  EXPECT_EQ(rig.driver.configure(m), StartResult::WrongModel);
+  EXPECT_EQ(m, "servo id 8 (head_yaw) reports model number 117 (DX-117), but the config says RX-64 (model number 64): "
+               "refusing to drive it");
+}
+
+TEST(Driver, ConfigureRefusesWheelModeAndNarrowsToTheServosAngleLimits) {
+  {
+    Rig rig;
+    write_register(rig.sim.servo(0).table(), reg::kCcwAngleLimit, 0);
+    std::string m;
+    EXPECT_EQ(rig.driver.configure(m), StartResult::BadLimits);
+    EXPECT_NE(m.find("wheel mode"), std::string::npos) << m;
+  }
+  Rig rig;
+  write_register(rig.sim.servo(0).table(), reg::kCcwAngleLimit, 600);  // +0.45 rad on the servo
+  rig.start();
+  EXPECT_TRUE(accepted(rig.driver.set_targets(cmd({"arm_joint1"}, {1.4}), Clock::now())));
+  (void)rig.driver.cycle(Clock::now());
+  EXPECT_EQ(rig.goal(1), 600);
+}
+
+TEST(Driver, TargetsAreClampedToTheIntersectionOfAllLimits) {
+  Rig rig;
+  rig.start();
+  // arm_joint1: joints.yaml [-1.5, 1.5]; head_yaw: bus config max_rad 1.0 narrows joints.yaml's 1.4.
+  EXPECT_EQ(rig.driver.set_targets(cmd({"arm_joint1", "head_yaw"}, {9.0, 3.0}), Clock::now()), TargetResult::Clamped);
+  ASSERT_EQ(rig.driver.cycle(Clock::now()), CycleResult::Ok);
+  EXPECT_EQ(rig.goal(1), dx().position_ticks(1.5));
+  EXPECT_EQ(rig.goal(8), find_model("RX-64")->position_ticks(1.0));
+  // Direction -1 and offset 0.1: servo = 0.1 - joint; joint limit -1.0 -> servo +1.1.
+  EXPECT_EQ(rig.driver.set_targets(cmd({"arm_joint2"}, {-5.0}), Clock::now()), TargetResult::Clamped);
+  ASSERT_EQ(rig.driver.cycle(Clock::now()), CycleResult::Ok);
+  EXPECT_EQ(rig.goal(2), dx().position_ticks(1.1));
+  for (const JointReading& r : rig.driver.readings()) {
+    EXPECT_GE(r.goal_rad, r.min_rad - dx().rad_per_tick());
+    EXPECT_LE(r.goal_rad, r.max_rad + dx().rad_per_tick());
+  }
+  EXPECT_EQ(rig.driver.stats().targets_clamped, 2u);
+}
+
+TEST(Driver, SpeedAndTorqueAreClampedToo) {
+  Rig rig;
+  rig.start();
+  TargetCommand c = cmd({"arm_joint1"}, {0.5});
+  c.velocity_rad_s = {50.0};
+  c.torque_limit_ratio = {0.5};
+  EXPECT_EQ(rig.driver.set_targets(c, Clock::now()), TargetResult::Clamped);
+  (void)rig.driver.cycle(Clock::now());
+  EXPECT_EQ(read_register(rig.table(1), reg::kMovingSpeed), dx().moving_speed_units(1.0));
+  EXPECT_EQ(read_register(rig.table(1), reg::kTorqueLimit), 512);
+}
+
+TEST(Driver, BadTargetsAreRejectedWhole) {
+  Rig rig;
+  EXPECT_EQ(rig.driver.set_targets(cmd({"arm_joint1"}, {0.1}), Clock::now()), TargetResult::NotActive);
+  rig.start();
+  const uint16_t before = rig.goal(1);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(rig.driver.set_targets(cmd({"arm_joint1", "head_yaw"}, {0.5, nan}), Clock::now()),
+            TargetResult::RejectedNotFinite);
+  TargetCommand inf = cmd({"arm_joint1"}, {0.5});
+  inf.velocity_rad_s = {std::numeric_limits<double>::infinity()};
+  EXPECT_EQ(rig.driver.set_targets(inf, Clock::now()), TargetResult::RejectedNotFinite);
+  EXPECT_EQ(rig.driver.set_targets(cmd({"arm_joint1", "nope"}, {0.5, 0.1}), Clock::now()), TargetResult::RejectedUnknownJoint);
+  EXPECT_EQ(rig.driver.set_targets(cmd({"arm_joint1"}, {0.5, 0.1}), Clock::now()), TargetResult::RejectedSizes);
+  EXPECT_EQ(rig.driver.set_targets(cmd({}, {}), Clock::now()), TargetResult::RejectedSizes);
+  TargetCommand neg = cmd({"arm_joint1"}, {0.5});
+  neg.torque_limit_ratio = {-0.1};
+  EXPECT_EQ(rig.driver.set_targets(neg, Clock::now()), TargetResult::RejectedNegative);
+  (void)rig.driver.cycle(Clock::now());
+  EXPECT_EQ(rig.goal(1), before);
+  EXPECT_EQ(rig.driver.stats().targets_rejected, 7u);
+}
+
+TEST(Driver, ANewTargetTakesTheNextFreeSlotNotTheNextCycle) {
+  Rig rig;
+  rig.start();
+  const uint64_t syncs = rig.sim.sync_writes();
+  // After the cycle's SYNC_WRITE and one READ, a target arrives.
+  rig.port.on_write(2, [&rig] { (void)rig.driver.set_targets(cmd({"arm_joint1"}, {0.7}), Clock::now()); });
+  ASSERT_EQ(rig.driver.cycle(Clock::now()), CycleResult::Ok);
+  EXPECT_EQ(rig.sim.sync_writes(), syncs + 2);  // the cycle's own, and one before the next READ
+  EXPECT_EQ(rig.goal(1), dx().position_ticks(0.7));
+}
+
+TEST(Driver, LatencyIsRecordedPerGoalWrite) {
+  Rig rig;
+  rig.start();
+  std::vector<LatencySample> seen;
+  rig.driver.on_latency_sample([&seen](const LatencySample& s) { seen.push_back(s); });
+  rig.wall_ns = 5'000'000'000;
+  (void)rig.driver.set_targets(cmd({"arm_joint1"}, {0.1}, 42, 4'998'000'000), Clock::now());
+  (void)rig.driver.cycle(Clock::now());
+  (void)rig.driver.cycle(Clock::now());  // no new target: no sample
+  ASSERT_EQ(seen.size(), 1u);
+  EXPECT_EQ(seen[0].frame_seq, 42u);
+  EXPECT_EQ(seen[0].write_time_ns, 5'000'000'000);
+  EXPECT_NEAR(seen[0].latency_s(), 0.002, 1e-12);
+  EXPECT_NEAR(rig.driver.latency().quantile_s(0.5), 0.002, 1e-12);
+}
+
+TEST(Driver, WatchdogTorqueOffThenBackOnTargets) {
+  DriverOptions o;
+  o.watchdog_action = WatchdogAction::TorqueOff;
+  o.watchdog_timeout_s = 0.5;
+  Rig rig({}, o);
+  rig.start();
+  const auto t0 = Clock::now();
+  (void)rig.driver.cycle(t0 + 100ms);
+  EXPECT_EQ(rig.table(1)[reg::kTorqueEnable.address], 1);
+  (void)rig.driver.set_targets(cmd({"head_yaw"}, {0.2}), t0);
+  (void)rig.driver.cycle(t0 + 400ms);  // head_yaw's target refreshes its watchdog at this cycle
+  (void)rig.driver.cycle(t0 + 600ms);
+  EXPECT_EQ(rig.table(1)[reg::kTorqueEnable.address], 0);
+  EXPECT_EQ(rig.table(8)[reg::kTorqueEnable.address], 1);
+  EXPECT_EQ(rig.driver.stats().watchdog_trips, 2u);  // arm_joint1, arm_joint2
+  (void)rig.driver.set_targets(cmd({"arm_joint1"}, {0.3}), t0 + 700ms);
+  (void)rig.driver.cycle(t0 + 700ms);
+  EXPECT_EQ(rig.table(1)[reg::kTorqueEnable.address], 1);
+  EXPECT_EQ(rig.goal(1), dx().position_ticks(0.3));
+}
+
+TEST(Driver, WatchdogHoldFreezesTheGoalAtThePresentPosition) {
+  DriverOptions o;
+  o.watchdog_timeout_s = 0.5;
+  Rig rig({}, o);
+  rig.start();
+  const auto t0 = Clock::now();
+  (void)rig.driver.set_targets(cmd({"arm_joint1"}, {1.0}), t0);
+  (void)rig.driver.cycle(t0);
+  rig.sim.advance(Clock::now() + 300ms);  // it moves part of the way
+  (void)rig.driver.cycle(t0 + 100ms);     // reads the present position
+  (void)rig.driver.cycle(t0 + 600ms);     // trips
+  const uint16_t present = read_register(rig.table(1), reg::kPresentPosition);
+  EXPECT_LT(present, dx().position_ticks(1.0));
+  EXPECT_NEAR(rig.goal(1), present, 2);
+  EXPECT_EQ(rig.table(1)[reg::kTorqueEnable.address], 1);
+}
+
+TEST(Driver, OverheatingTurnsThatServoOffAndKeepsItOff) {
+  Rig rig;
+  rig.start();
+  for (size_t i = 0; i < rig.sim.size(); ++i)
+    if (rig.sim.servo(i).id() == 2) rig.sim.servo(i).set_temperature_c(95);
+  EXPECT_EQ(rig.driver.cycle(Clock::now()), CycleResult::Degraded);
+  EXPECT_EQ(rig.table(2)[reg::kTorqueEnable.address], 0);
+  EXPECT_EQ(rig.driver.stats().faults_torque_off, 1u);
+  const auto events = rig.driver.take_events();
+  ASSERT_FALSE(events.empty());
+  EXPECT_NE(events[0].find("servo id 2 (arm_joint2, DX-117) reports overheating at 95"), std::string::npos)
+      << events[0];
+  (void)rig.driver.set_targets(cmd({"arm_joint1", "arm_joint2"}, {0.2, 0.2}), Clock::now());
+  (void)rig.driver.cycle(Clock::now());
+  EXPECT_EQ(rig.table(2)[reg::kTorqueEnable.address], 0);
+  EXPECT_EQ(rig.goal(1), dx().position_ticks(0.2));
+}
+
+TEST(Driver, AVanishedServoIsHeldAndProbedWhileTheRestGoOn) {
+  sim::SimConfig c;
+  c.faults.vanish_id = 8;
+  c.faults.vanish_at_s = 0.3;
+  c.faults.vanish_for_s = 0.5;
+  DriverOptions o;
+  o.vanish_after_timeouts = 3;
+  o.vanished_probe_period = 4;
+  o.watchdog_timeout_s = 100;
+  Rig rig(c, o);
+  rig.start();
+  std::this_thread::sleep_for(350ms);
+  for (int i = 0; i < 3; ++i) (void)rig.driver.cycle(Clock::now());
+  auto head = [&rig] { return rig.driver.readings()[2]; };
+  EXPECT_FALSE(head().responding);
+  const auto events = rig.driver.take_events();
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_NE(events[0].find("servo id 8 (head_yaw, RX-64) stopped answering (3 timeouts in a row)"), std::string::npos);
+  const uint16_t held = head().goal_ticks;
+  (void)rig.driver.set_targets(cmd({"arm_joint1", "head_yaw"}, {0.5, 0.5}), Clock::now());
+  EXPECT_EQ(rig.driver.cycle(Clock::now()), CycleResult::Degraded);
+  EXPECT_EQ(rig.goal(1), dx().position_ticks(0.5));  // the rest go on
+  EXPECT_EQ(head().goal_ticks, held);                // its joint is held
+  // Probed once every 4 cycles, not every cycle.
+  const uint32_t before = rig.bus.counters(8).requests;
+  for (int i = 0; i < 8; ++i) (void)rig.driver.cycle(Clock::now());
+  EXPECT_EQ(rig.bus.counters(8).requests - before, 2u);
+  std::this_thread::sleep_for(500ms);  // it comes back
+  for (int i = 0; i < 5; ++i) (void)rig.driver.cycle(Clock::now());
+  EXPECT_TRUE(head().responding);
+  EXPECT_NE(rig.driver.take_events().back().find("answers again"), std::string::npos);
+}
+
+TEST(Driver, DeactivateTurnsEveryTorqueOff) {
+  Rig rig;
+  rig.start();
+  EXPECT_EQ(rig.driver.deactivate(), 3u);
+  for (uint8_t id : {1, 2, 8}) EXPECT_EQ(rig.table(id)[reg::kTorqueEnable.address], 0);
+  EXPECT_EQ(rig.driver.set_targets(cmd({"arm_joint1"}, {0.1}), Clock::now()), TargetResult::NotActive);
+}
