@@ -112,7 +112,10 @@ class Feeder {
   bool wait_matched(std::chrono::seconds timeout) {
     const auto until = std::chrono::steady_clock::now() + timeout;
     while (std::chrono::steady_clock::now() < until) {
-      if (motivation_.matched_subscribers() > 0 && features_.matched_subscribers() > 0 && subscribed()) return true;
+      if (motivation_.matched_subscribers() > 0 && features_.matched_subscribers() > 0 && subscribed()) {
+        std::this_thread::sleep_for(300ms);  // let the factors writer match our reader too (volatile QoS)
+        return true;
+      }
       std::this_thread::sleep_for(50ms);
     }
     return false;
