@@ -1,0 +1,63 @@
+// Replay's loop and its bundled parameter file.
+
+#include "conbe/dataset/generator.hpp"
+#include "conbe/testing/process.hpp"
+#include "conbe/testing/temp_dir.hpp"
+#include "conbe/runtime/time.hpp"
+#include "recorder.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace std::chrono_literals;
+
+namespace {
+
+std::string small_dataset(const conbe::testing::TempDir& dir, double seconds) {
+  conbe::dataset::ScenarioOptions o;
+  o.duration_s = seconds;
+  o.width_px = 320;
+  o.height_px = 240;
+  conbe::dataset::generate_dataset(o, dir.file("ds"), "ds", conbe::dataset::FrameFormat::Avi);
+  return dir.file("ds");
+}
+
+TEST(ReplayModes, LoopKeepsStampsAndSeqsIncreasing) {
+  conbe::testing::TempDir dir;
+  const auto ds = small_dataset(dir, 1.0);  // 30 frames per camera
+  conbe::testing::PipelineRecorder recorder;
+  conbe::testing::Process dopamine({conbe::testing::bin("conbe-dopamine")});
+  conbe::testing::Process motivation({conbe::testing::bin("conbe-motivation")});
+  ASSERT_TRUE(recorder.wait_for_publishers({"rt/conbe/dopamine", "rt/conbe/motivation"}, 20s));
+  conbe::testing::Process replay({conbe::testing::bin("conbe-replay"), "dataset:=" + ds, "mode:=scaled", "speed:=5", "loop:=true"});
+  ASSERT_TRUE(recorder.wait_for_motivation(75, 60s)) << replay.output();  // two and a half passes
+  EXPECT_TRUE(replay.running());
+  EXPECT_EQ(replay.stop(), 0) << replay.output();
+  const auto m = recorder.motivation();
+  for (std::size_t i = 1; i < m.size(); ++i) {
+    EXPECT_EQ(m[i].frame().seq(), m[i - 1].frame().seq() + 1) << i;
+    EXPECT_GT(conbe::rt::to_ns(m[i].frame().header().stamp()), conbe::rt::to_ns(m[i - 1].frame().header().stamp())) << i;
+  }
+  EXPECT_EQ(m[60].frame().seq(), 60u);
+  EXPECT_EQ(conbe::rt::to_ns(m[60].frame().header().stamp()), int64_t{3'000'000'000});  // two passes of 1 s later
+  EXPECT_EQ(replay.output().find("stamp went back"), std::string::npos);
+  EXPECT_EQ(motivation.output().find("stamp went back"), std::string::npos) << motivation.output();
+}
+
+TEST(ReplayModes, BundledParameterFileRunsLockstep) {
+  conbe::testing::TempDir dir;
+  const auto ds = small_dataset(dir, 1.0);
+  conbe::testing::PipelineRecorder recorder;
+  conbe::testing::Process dopamine({conbe::testing::bin("conbe-dopamine"), "--params",
+                                    std::string(CONBE_SOURCE_DIR) + "/bringup/config/dopamine.yaml"});
+  conbe::testing::Process motivation({conbe::testing::bin("conbe-motivation"), "--params",
+                                      std::string(CONBE_SOURCE_DIR) + "/bringup/config/motivation.yaml"});
+  ASSERT_TRUE(recorder.wait_for_publishers({"rt/conbe/dopamine", "rt/conbe/motivation"}, 20s));
+  conbe::testing::Process replay({conbe::testing::bin("conbe-replay"), "--params",
+                                  std::string(CONBE_SOURCE_DIR) + "/bringup/config/replay.yaml", "dataset:=" + ds,
+                                  "mode:=lockstep"});
+  EXPECT_EQ(replay.wait(60s), 0) << replay.output();
+  EXPECT_TRUE(recorder.wait_for_motivation(30, 10s));
+  EXPECT_EQ(recorder.motivation().size(), 30u);
+}
+
+}  // namespace
