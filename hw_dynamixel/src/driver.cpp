@@ -285,7 +285,7 @@ void Driver::apply_pending(Clock::time_point now, bool& carried_new_target) {
   std::vector<Pending> pending;
   std::vector<LatencySample> samples;
   {
-    std::lock_guard lock(mutex_);
+    std::lock_guard lock(mutex_);  // goals and their frames are taken together
     pending.swap(pending_);
     pending_.assign(joints_.size(), Pending{});
     samples.swap(pending_latency_);
@@ -304,10 +304,7 @@ void Driver::apply_pending(Clock::time_point now, bool& carried_new_target) {
       event(j.cfg.joint + ": targets again, watchdog cleared");
     }
   }
-  if (carried_new_target) {
-    std::lock_guard lock(mutex_);
-    pending_latency_.insert(pending_latency_.begin(), samples.begin(), samples.end());
-  }
+  if (carried_new_target) in_flight_latency_.insert(in_flight_latency_.end(), samples.begin(), samples.end());
 }
 
 TxResult Driver::write_goals(bool carried_new_target) {
@@ -329,10 +326,7 @@ TxResult Driver::write_goals(bool carried_new_target) {
   }
   if (carried_new_target) {
     std::vector<LatencySample> samples;
-    {
-      std::lock_guard lock(mutex_);
-      samples.swap(pending_latency_);
-    }
+    samples.swap(in_flight_latency_);
     const int64_t t = wall_clock_ns_ ? wall_clock_ns_() : 0;
     for (LatencySample& s : samples) {
       s.write_time_ns = t;

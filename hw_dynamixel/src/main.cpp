@@ -189,6 +189,7 @@ int main(int argc, char** argv) {
       h.latency_csv << "frame_seq,source_publish_time_ns,write_time_ns\n";
       h.driver->on_latency_sample([&h](const hw::LatencySample& s) {
         h.latency_csv << s.frame_seq << ',' << s.source_publish_time_ns << ',' << s.write_time_ns << '\n';
+        h.latency_csv.flush();  // readable while running (a line per target: cheap)
       });
     }
 

@@ -4,6 +4,8 @@
 #include "conbe/hw_dynamixel/bus_config.hpp"
 
 #include <csignal>
+#include <cstdio>
+#include <mutex>
 #include <limits>
 
 using namespace conbe::testing;
@@ -265,4 +267,64 @@ TEST(HwBus, FivePercentInjectedFaultsNoCrashEveryFaultCounted) {
   EXPECT_GE(timeouts + checksum + error_replies, injected);
   EXPECT_GE(error_replies, 0.8 * error_bits);
   for (const auto& s : d["servos"]) EXPECT_EQ(s["torque_enable"], 0) << s["id"];
+}
+
+TEST(HwBus, PublishesJointStatesServoStatesAndLogsFrameToBusLatency) {
+  BusRig rig("initial_rad: [{id: 8, rad: 0.25}]");
+  conbe::testing::TempDir out;
+  Process& hw = rig.start_hw({"latency_log:=" + out.file("latency.csv"), "watchdog_timeout_s:=1000"});
+  std::mutex m;
+  sensor_msgs::msg::JointState last_js;
+  conbe_msgs::msg::ServoStates last_ss;
+  int js_count = 0;
+  rig.node().subscribe<sensor_msgs::msg::JointState>("joint_states", conbe::rt::Qos::State,
+                                                      [&](const sensor_msgs::msg::JointState& js) {
+                                                        std::lock_guard l(m);
+                                                        last_js = js;
+                                                        ++js_count;
+                                                      });
+  rig.node().subscribe<conbe_msgs::msg::ServoStates>("servo_states", conbe::rt::Qos::State,
+                                                      [&](const conbe_msgs::msg::ServoStates& ss) {
+                                                        std::lock_guard l(m);
+                                                        last_ss = ss;
+                                                      });
+  rig.spin_in_background();
+  for (uint64_t seq = 10; seq < 20; ++seq) {
+    rig.publish("arm", {"arm_joint1"}, {0.05 * static_cast<double>(seq - 10)}, seq);
+    std::this_thread::sleep_for(30ms);
+  }
+  std::this_thread::sleep_for(1s);
+  {
+    std::lock_guard l(m);
+    EXPECT_GT(js_count, 20);
+    ASSERT_EQ(last_js.name().size(), 9u);
+    EXPECT_EQ(last_js.name()[7], "head_yaw");
+    EXPECT_NEAR(last_js.position()[7], 0.25, 2 * kTickRad);
+    EXPECT_NEAR(last_js.position()[0], 0.45, 3 * kTickRad);
+    ASSERT_EQ(last_ss.servos().size(), 9u);
+    EXPECT_EQ(last_ss.servos()[7].model_number(), 64);
+    EXPECT_EQ(last_ss.servos()[8].model_number(), 117);
+    EXPECT_TRUE(last_ss.servos()[0].torque_enabled());
+    EXPECT_TRUE(last_ss.servos()[0].responding());
+    EXPECT_NEAR(last_ss.servos()[0].voltage_v(), 14.8, 0.5);
+    EXPECT_GT(last_ss.cycles(), 50u);
+  }
+  rig.stop_node();
+  EXPECT_EQ(hw.stop(), 0);
+  std::ifstream csv(out.file("latency.csv"));
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "frame_seq,source_publish_time_ns,write_time_ns");
+  int rows = 0;
+  while (std::getline(csv, line)) {
+    unsigned long long seq = 0;
+    long long pub = 0, wr = 0;
+    ASSERT_EQ(std::sscanf(line.c_str(), "%llu,%lld,%lld", &seq, &pub, &wr), 3) << line;
+    EXPECT_GE(seq, 10u);
+    EXPECT_GT(wr, pub);
+    EXPECT_LT(wr - pub, 1'000'000'000);  // well under a second from frame to bus
+    ++rows;
+  }
+  EXPECT_EQ(rows, 10);
+  EXPECT_GT(summary_value(hw.output(), "latency_samples"), 9);
 }

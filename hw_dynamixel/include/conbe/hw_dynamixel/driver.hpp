@@ -207,6 +207,7 @@ class Driver {
   std::vector<Pending> pending_;
   std::vector<LatencySample> pending_latency_;
   std::vector<std::string> events_;
+  std::vector<LatencySample> in_flight_latency_;  // cycle thread: frames whose goals go out next
   std::atomic<bool> new_targets_{false};
   std::atomic<bool> accepting_{false};
 
