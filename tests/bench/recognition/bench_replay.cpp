@@ -1,6 +1,7 @@
 // conbe-bench-replay: lockstep replay throughput through conbe-dopamine and conbe-motivation, as real
 // processes on this host, in frames per second (all cameras' frames, and hand frames through the
-// whole pipeline). Usage: conbe-bench-replay [seconds of dataset, default 20] [window, default 8]
+// whole pipeline). Usage: conbe-bench-replay [DATASET_DIR | seconds of a generated dataset, default 20]
+// [window, default 8]
 
 #include "conbe/dataset/generator.hpp"
 #include "conbe/testing/process.hpp"
@@ -8,22 +9,33 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <regex>
 #include <thread>
 
 using namespace std::chrono_literals;
 
 int main(int argc, char** argv) {
-  const double seconds = argc > 1 ? std::atof(argv[1]) : 20.0;
+  const std::string arg = argc > 1 ? argv[1] : "20";
   const std::string window = argc > 2 ? argv[2] : "8";
   conbe::testing::TempDir dir;
-  conbe::dataset::ScenarioOptions o;
-  o.duration_s = seconds;
-  const long frames = conbe::dataset::generate_dataset(o, dir.file("ds"), "bench", conbe::dataset::FrameFormat::Avi);
+  std::string dataset = dir.file("ds");
+  long frames = 0;
+  double seconds = 0;
+  if (std::filesystem::is_directory(arg)) {
+    dataset = arg;
+    const auto m = conbe::dataset::load_manifest(arg);
+    frames = m.cameras.at(0).frames;
+    seconds = frames / m.cameras.at(0).rate_hz;
+  } else {
+    conbe::dataset::ScenarioOptions o;
+    o.duration_s = seconds = std::atof(arg.c_str());
+    frames = conbe::dataset::generate_dataset(o, dataset, "bench", conbe::dataset::FrameFormat::Avi);
+  }
   conbe::testing::Process dopamine({conbe::testing::bin("conbe-dopamine")});
   conbe::testing::Process motivation({conbe::testing::bin("conbe-motivation")});
   std::this_thread::sleep_for(1s);
-  conbe::testing::Process replay({conbe::testing::bin("conbe-replay"), "dataset:=" + dir.file("ds"), "mode:=lockstep",
+  conbe::testing::Process replay({conbe::testing::bin("conbe-replay"), "dataset:=" + dataset, "mode:=lockstep",
                                   "window:=" + window, "progress:=false"});
   if (!replay.wait_for_output("playing", 60s)) {
     std::fprintf(stderr, "replay did not start:\n%s\n", replay.output().c_str());
