@@ -12,33 +12,6 @@ std::optional<Emotion> emotion_from_index(unsigned index) {
   return static_cast<Emotion>(index);
 }
 
-const char* to_string(Behavior behavior) {
-  switch (behavior) {
-    case Behavior::LookAroundGreen: return "LookAroundGreen";
-    case Behavior::InterestGreen: return "InterestGreen";
-    case Behavior::ApproachGreen: return "ApproachGreen";
-    case Behavior::CatchGreen: return "CatchGreen";
-    case Behavior::InterestFlesh: return "InterestFlesh";
-    case Behavior::LookAroundBlue: return "LookAroundBlue";
-    case Behavior::AlertBlue: return "AlertBlue";
-    case Behavior::AvoidBlue: return "AvoidBlue";
-    case Behavior::AlertFlesh: return "AlertFlesh";
-  }
-  return "?";
-}
-
-const char* to_string(Emotion emotion) {
-  switch (emotion) {
-    case Emotion::Neutral: return "Neutral";
-    case Emotion::Hope: return "Hope";
-    case Emotion::Happiness: return "Happiness";
-    case Emotion::Sadness: return "Sadness";
-    case Emotion::Fear: return "Fear";
-    case Emotion::Disgust: return "Disgust";
-  }
-  return "?";
-}
-
 const char* to_string(Primitive primitive) {
   switch (primitive) {
     case Primitive::LookAround: return "look_around";

@@ -121,8 +121,8 @@ int main(int argc, char** argv) {
 
     auto stamp = [](const FrameRef& f) { return conbe::rt::to_seconds(f.header().stamp()); };
     auto status = [p, &node] {
-      node.set_value("behavior", p->ctl.behavior() ? cm::to_string(*p->ctl.behavior()) : "none");
-      node.set_value("emotion", cm::to_string(p->ctl.emotion()));
+      node.set_value("behavior", p->ctl.behavior() ? std::string(conbe::cognition::name(*p->ctl.behavior())) : "none");
+      node.set_value("emotion", std::string(conbe::cognition::name(p->ctl.emotion())));
       node.set_value("posture_stage", cm::to_string(p->ctl.last_stage()));
       node.set_value("published", static_cast<double>(p->published));
     };

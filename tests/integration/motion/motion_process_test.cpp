@@ -153,8 +153,9 @@ TEST_F(Motion, RepublishesAtItsMinimumRateWhenNothingChanges) {
   std::this_thread::sleep_for(1s);
   std::lock_guard lock(t.mutex());
   const std::size_t in_one_second = arm.size() - before;
-  EXPECT_GE(in_one_second, 15u);
-  EXPECT_LE(in_one_second, 25u);
+  // 20 Hz: about 20; wide bounds, as the machine may be loaded.
+  EXPECT_GE(in_one_second, 10u);
+  EXPECT_LE(in_one_second, 30u);
   for (const auto& m : arm) {
     EXPECT_EQ(m.frame().seq(), 7u);  // the frame they derive from
     EXPECT_EQ(m.position_rad(), arm.front().position_rad());

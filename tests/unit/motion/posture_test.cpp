@@ -40,19 +40,23 @@ TEST(Posture, WristAloneForATargetInItsRange) {
 
 TEST(Posture, ElbowWhenTheWristIsNotEnough) {
   const cm::PostureSearch search(make_config());
-  // A point the palm can nearly reach by bending the elbow a step: above the forearm.
-  const auto p = cm::joint_positions(kHome, search.config().geometry);
-  const Vector3d target = p[4] + Vector3d(0.05, 0.0, 0.16);
+  // A palm position one elbow step away: roll the upper arm and bend the elbow a step, then the wrist.
+  cm::ArmAngles bent = kHome;
+  bent[2] += search.config().elbow_step_rad;
+  bent[3] -= search.config().elbow_step_rad;
+  bent[5] = -0.6;
+  const Vector3d target = cm::hand_position(bent, search.config().geometry);
+  EXPECT_GT(search.evaluate(kHome, target).distance_m, search.config().reach_tolerance_m);  // the wrist alone: too far
   const auto r = search.solve(kHome, target, cm::PostureGoal::Reach);
-  ASSERT_NE(r.stage, cm::PostureStage::Wrist);
+  ASSERT_EQ(r.stage, cm::PostureStage::Elbow);
+  EXPECT_EQ(r.evaluated, 10u);
+  EXPECT_NEAR(r.best.distance_m, 0.0, 1e-9);
+  EXPECT_NEAR(r.best.angles[3], bent[3], 1e-12);
   const auto elbow = search.elbow_candidates(kHome, target);
   ASSERT_EQ(elbow.size(), 9u);
-  if (r.stage == cm::PostureStage::Elbow) {
-    EXPECT_EQ(r.evaluated, 10u);
-    for (const auto& c : elbow) EXPECT_LE(r.best.distance_m, c.distance_m);
-  }
-  for (const auto& c : elbow) {  // only joints 3, 4 (and the wrist) differ
-    EXPECT_EQ(c.angles[0], kHome[0]);
+  for (const auto& c : elbow) {
+    EXPECT_LE(r.best.distance_m, c.distance_m);
+    EXPECT_EQ(c.angles[0], kHome[0]);  // only joints 3, 4 (and the wrist) differ
     EXPECT_EQ(c.angles[1], kHome[1]);
   }
 }

@@ -24,8 +24,7 @@ enum class Primitive : uint8_t { LookAround, Interest, Approach, Catch, Alert, A
 
 [[nodiscard]] std::optional<Behavior> behavior_from_index(unsigned index);
 [[nodiscard]] std::optional<Emotion> emotion_from_index(unsigned index);
-[[nodiscard]] const char* to_string(Behavior behavior);
-[[nodiscard]] const char* to_string(Emotion emotion);
+// Names: conbe::cognition::name(Behavior), name(Emotion).
 [[nodiscard]] const char* to_string(Primitive primitive);
 /// The object a behavior is about (Table 4.2): green, blue or flesh colour (a person).
 [[nodiscard]] ColorClass target_class(Behavior behavior);
