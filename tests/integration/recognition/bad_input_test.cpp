@@ -155,6 +155,10 @@ TEST(CameraComponent, PublishesFeaturesFromAFileAndRecordsADataset) {
   text << manifest.rdbuf();
   EXPECT_NE(text.str().find("frames: 30"), std::string::npos) << text.str();
   EXPECT_NE(text.str().find("source: hand.avi"), std::string::npos) << text.str();
+  // What the camera recorded replays.
+  const auto r = replay({"dataset:=" + dir.file("rec"), "mode:=lockstep", "terminal_topics:=[dopamine]", "wait_for_graph:=true"});
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("done: 30 frames published, 0 missing, 0 corrupt"), std::string::npos) << r.output;
 }
 
 }  // namespace
