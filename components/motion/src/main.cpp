@@ -44,6 +44,7 @@ struct Output {
   conbe::rt::Publisher<JointTargets> pub;
   std::vector<std::string> names;
   std::vector<double> last_sent;
+  std::vector<double> last_speed;
   FrameRef frame;
   bool has_frame = false;
   Clock::time_point sent_at{};
@@ -69,6 +70,7 @@ struct MotionProcess {
     m.torque_limit_ratio(torque);
     out.pub.publish(m);
     out.last_sent = position;
+    out.last_speed = speed;
     out.sent_at = Clock::now();
     ++published;
   }
@@ -77,8 +79,11 @@ struct MotionProcess {
 
   /// After an input derived from `frame`: publish whatever it changed.
   void after_input(const FrameRef& frame) {
-    const bool arm_changed = !arm.has_frame || ctl.arm_position_rad() != arm.last_sent;
-    const bool head_changed = !head.has_frame || ctl.head_position_rad() != head.last_sent;
+    // A new emotion changes the speed limits alone: that is a change too.
+    const bool arm_changed =
+        !arm.has_frame || ctl.arm_position_rad() != arm.last_sent || ctl.arm_speed_rad_s() != arm.last_speed;
+    const bool head_changed =
+        !head.has_frame || ctl.head_position_rad() != head.last_sent || ctl.head_speed_rad_s() != head.last_speed;
     if (arm_changed) {
       arm.frame = frame;
       arm.has_frame = true;
@@ -114,9 +119,9 @@ int main(int argc, char** argv) {
     auto p = std::make_shared<MotionProcess>(MotionProcess{
         cm::MotionController(config),
         Output{node.publisher<JointTargets>("joint_targets/arm", conbe::rt::Qos::Command),
-               cm::MotionConfig::arm_joint_names(), {}, {}, false, {}},
+               cm::MotionConfig::arm_joint_names(), {}, {}, {}, false, {}},
         Output{node.publisher<JointTargets>("joint_targets/head", conbe::rt::Qos::Command),
-               cm::MotionConfig::head_joint_names(), {}, {}, false, {}},
+               cm::MotionConfig::head_joint_names(), {}, {}, {}, false, {}},
         arm_torque, head_torque, 0});
 
     auto stamp = [](const FrameRef& f) { return conbe::rt::to_seconds(f.header().stamp()); };
