@@ -41,6 +41,11 @@ te_adjacency: lattice
 # w_i(x) = exp(-||x - w_i||^2 / (2 rho^2)) for the current input x. rho in normalised input units.
 similarity_width: 0.2
 
+# Moti_flag / Moti_slope_flag of Table 4.3 are 1 unless the value is negative; |value| up to this band
+# counts as zero, i.e. not negative (unit of the value: dimensionless / 1/s). The robot at rest
+# (motivation 0, slope 0) then reads Look around (green) / Neutral, as the thesis's runs start.
+flag_zero_band: 1.0e-6
+
 # --- min-max normalisation (4-26) of the raw inputs of Table 4.3: [min, max] maps to [0, 1];
 # values outside saturate at 0 or 1.
 # |motivation(t)| of (4-19), dimensionless; 2 x total dopamine at rest (the step response peaks near 1).

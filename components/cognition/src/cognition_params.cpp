@@ -48,6 +48,8 @@ void declare_cognition_parameters(rt::Parameters& p) {
             "green pixel ratio that maps to Green 0..1 (4-26); 0.54 = the ball held 10 cm from the hand camera (4-9)");
   p.numbers("blue_ratio_range", std::vector<double>{0.0, 0.4}, "pixel ratio",
             "blue pixel ratio that maps to Blue 0..1 (4-26); 0.31 = an object 15 cm from the hand camera (4-9)");
+  p.number("flag_zero_band", 1e-6, 0.0, 1e3, "as the value",
+           "|motivation| or |slope| up to this counts as zero, and zero as not negative (Moti_flag, Moti_slope_flag = 1; Table 4.3)");
   p.numbers("flesh_ratio_range", std::vector<double>{0.0, 0.5}, "pixel ratio", "flesh pixel ratio that maps to Flesh 0..1 (4-26)");
   p.text("features_topic", "features/hand", "colour features joined with motivation (the camera the dopamine chain follows)");
   p.text("motivation_topic", "motivation", "motivation (4-19), one per hand-camera frame");
@@ -87,6 +89,7 @@ CognitionSettings read_cognition_settings(const rt::Parameters& p) {
   s.ranges.green_ratio = read_range(p, "green_ratio_range");
   s.ranges.blue_ratio = read_range(p, "blue_ratio_range");
   s.ranges.flesh_ratio = read_range(p, "flesh_ratio_range");
+  s.ranges.flag_zero_band = p.get_double("flag_zero_band");
   return s;
 }
 

@@ -152,6 +152,15 @@ TEST(CognitionSomInput, BuildsTable43) {
   EXPECT_DOUBLE_EQ(x[4], 0.5);     // green 0.3 / 0.6
   EXPECT_DOUBLE_EQ(x[5], 0.25);    // blue 0.1 / 0.4
   EXPECT_DOUBLE_EQ(x[6], 1.0);     // flesh saturates
+  // Zero is not negative: at rest both flags are 1 (Table 4.3 makes only a negative value False).
+  RawInput rest;
+  const Eigen::VectorXd r = som_input(rest, ranges);
+  EXPECT_EQ(r[0], 1.0);
+  EXPECT_EQ(r[2], 1.0);
+  rest.motivation = -1e-3;
+  rest.motivation_slope_per_s = -1e-3;
+  EXPECT_EQ(som_input(rest, ranges)[0], 0.0);
+  EXPECT_EQ(som_input(rest, ranges)[2], 0.0);
   raw.motivation_slope_per_s = std::numeric_limits<double>::quiet_NaN();
   try {
     (void)som_input(raw, ranges);
@@ -365,6 +374,13 @@ TEST(CognitionScenarios, BlueObjectFavoursAlertAvoidAndNegativeEmotions) {
     EXPECT_GT(r.affective[index(Emotion::Sadness)] + r.affective[index(Emotion::Fear)] + r.affective[index(Emotion::Disgust)],
               r.affective[index(Emotion::Neutral)] + r.affective[index(Emotion::Hope)] + r.affective[index(Emotion::Happiness)]);
   }
+}
+
+// The robot at rest, nothing in view (the start of both runs, line 1626): Look around and Neutral.
+TEST(CognitionScenarios, AtRestLooksAroundNeutrally) {
+  const FactorResult r = thesis_cognition().evaluate(som_input(RawInput{}, default_ranges()));
+  EXPECT_EQ(std::max_element(r.behavioral.begin(), r.behavioral.end()) - r.behavioral.begin(), index(Behavior::LookAroundGreen));
+  EXPECT_EQ(std::max_element(r.affective.begin(), r.affective.end()) - r.affective.begin(), index(Emotion::Neutral));
 }
 
 TEST(CognitionMaps, SavedMapsGiveTheSameFactors) {

@@ -1,9 +1,10 @@
 #pragma once
 // The 7 SOM inputs of Table 4.3, built from one frame's motivation and colour features.
 //
-//   Moti_flag         1 when the motivation is positive, else 0        (motivation.value_positive)
+//   Moti_flag         1 unless the motivation is negative               (motivation.value_positive, or
+//                     |motivation| <= flag_zero_band: Table 4.3 makes only a negative value False)
 //   Moti_value        |motivation| min-max normalised (4-26)          (the patterns of the disliking
-//   Moti_slope_flag   1 when the motivation's slope is positive       classes have Moti_flag 0 with
+//   Moti_slope_flag   1 unless the slope is negative (same rule)       classes have Moti_flag 0 with
 //   Moti_slope_value  |d motivation / dt| min-max normalised (4-26)    Moti_value up to 0.6: a magnitude)
 //   Green, Blue, Flesh  pixel ratio of that colour class min-max normalised (4-26)
 
@@ -30,6 +31,10 @@ struct InputRanges {
   Range green_ratio{0.0, 1.0};
   Range blue_ratio{0.0, 1.0};
   Range flesh_ratio{0.0, 1.0};
+  /// |motivation| or |slope| up to this counts as zero, and zero as not negative: flag 1. So the robot
+  /// at rest (motivation 0, slope 0, nothing in view) reads Look around / Neutral, as the thesis's runs
+  /// start (line 1626). Same unit as the value (dimensionless, 1/s).
+  double flag_zero_band = 1e-6;
   void validate() const;  // throws std::invalid_argument naming the range
 };
 
