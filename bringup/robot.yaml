@@ -13,6 +13,7 @@ components:
   - name: eyes
     executable: conbe-eyes
     params: config/eyes.yaml
+    overrides: ["display:=true"]   # one window per LCD (windows: in eyes.yaml)
     restart: on-failure
   - name: motion
     executable: conbe-motion

@@ -19,7 +19,7 @@ components:
   - name: eyes
     executable: conbe-eyes
     params: config/eyes.yaml
-    overrides: ["windows:=false"]
+    overrides: ["display:=false"]   # headless: eyes/image only
   - name: motion
     executable: conbe-motion
     params: config/motion.yaml
