@@ -16,7 +16,7 @@ std::string error_of(const std::string& yaml) {
 }
 }  // namespace
 
-TEST(BusConfig, DefaultFilesParse) {
+TEST(HwBusConfig, DefaultFilesParse) {
   const auto servos = load_servos(std::string(CONBE_SOURCE_DIR) + "/bringup/config/hw_dynamixel.yaml");
   ASSERT_EQ(servos.size(), 9u);
   for (int i = 0; i < 7; ++i) {
@@ -31,7 +31,7 @@ TEST(BusConfig, DefaultFilesParse) {
   for (const auto& s : servos) EXPECT_TRUE(limits.count(s.joint)) << s.joint;
 }
 
-TEST(BusConfig, ErrorsNameFileLineAndKey) {
+TEST(HwBusConfig, ErrorsNameFileLineAndKey) {
   EXPECT_EQ(error_of("servos:\n  - {joint: a, id: 1, model: AX-12}\n"),
             "hw.yaml:2: key 'servos[0].model': expected one of DX-117, RX-64, got 'AX-12'");
   EXPECT_EQ(error_of("servos:\n  - {joint: a, id: 300, model: DX-117}\n"),

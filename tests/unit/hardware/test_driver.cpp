@@ -67,7 +67,7 @@ const ServoModel& dx() { return *find_model("DX-117"); }
 
 }  // namespace
 
-TEST(Driver, ConfigureSetsReturnDelayAndActivateHoldsWhereTheServosAre) {
+TEST(HwDriver, ConfigureSetsReturnDelayAndActivateHoldsWhereTheServosAre) {
   sim::SimConfig c;
   c.initial_rad = {{1, 0.4}};
   Rig rig(c);
@@ -81,7 +81,7 @@ TEST(Driver, ConfigureSetsReturnDelayAndActivateHoldsWhereTheServosAre) {
   EXPECT_NEAR(dx().position_rad(rig.goal(1)), 0.4, dx().rad_per_tick());
 }
 
-TEST(Driver, ConfigureRefusesAWrongModel) {
+TEST(HwDriver, ConfigureRefusesAWrongModel) {
   sim::SimConfig c;
   c.model_number_overrides = {{8, 117}};
   Rig rig(c);
@@ -91,7 +91,7 @@ TEST(Driver, ConfigureRefusesAWrongModel) {
                "refusing to drive it");
 }
 
-TEST(Driver, ConfigureRefusesWheelModeAndNarrowsToTheServosAngleLimits) {
+TEST(HwDriver, ConfigureRefusesWheelModeAndNarrowsToTheServosAngleLimits) {
   {
     Rig rig;
     write_register(rig.sim.servo(0).table(), reg::kCcwAngleLimit, 0);
@@ -107,7 +107,7 @@ TEST(Driver, ConfigureRefusesWheelModeAndNarrowsToTheServosAngleLimits) {
   EXPECT_EQ(rig.goal(1), 600);
 }
 
-TEST(Driver, TargetsAreClampedToTheIntersectionOfAllLimits) {
+TEST(HwDriver, TargetsAreClampedToTheIntersectionOfAllLimits) {
   Rig rig;
   rig.start();
   // arm_joint1: joints.yaml [-1.5, 1.5]; head_yaw: bus config max_rad 1.0 narrows joints.yaml's 1.4.
@@ -126,7 +126,7 @@ TEST(Driver, TargetsAreClampedToTheIntersectionOfAllLimits) {
   EXPECT_EQ(rig.driver.stats().targets_clamped, 2u);
 }
 
-TEST(Driver, SpeedAndTorqueAreClampedToo) {
+TEST(HwDriver, SpeedAndTorqueAreClampedToo) {
   Rig rig;
   rig.start();
   TargetCommand c = cmd({"arm_joint1"}, {0.5});
@@ -138,7 +138,7 @@ TEST(Driver, SpeedAndTorqueAreClampedToo) {
   EXPECT_EQ(read_register(rig.table(1), reg::kTorqueLimit), 512);
 }
 
-TEST(Driver, BadTargetsAreRejectedWhole) {
+TEST(HwDriver, BadTargetsAreRejectedWhole) {
   Rig rig;
   EXPECT_EQ(rig.driver.set_targets(cmd({"arm_joint1"}, {0.1}), Clock::now()), TargetResult::NotActive);
   rig.start();
@@ -160,7 +160,7 @@ TEST(Driver, BadTargetsAreRejectedWhole) {
   EXPECT_EQ(rig.driver.stats().targets_rejected, 7u);
 }
 
-TEST(Driver, ANewTargetTakesTheNextFreeSlotNotTheNextCycle) {
+TEST(HwDriver, ANewTargetTakesTheNextFreeSlotNotTheNextCycle) {
   Rig rig;
   rig.start();
   const uint64_t syncs = rig.sim.sync_writes();
@@ -171,7 +171,7 @@ TEST(Driver, ANewTargetTakesTheNextFreeSlotNotTheNextCycle) {
   EXPECT_EQ(rig.goal(1), dx().position_ticks(0.7));
 }
 
-TEST(Driver, LatencyIsRecordedPerGoalWrite) {
+TEST(HwDriver, LatencyIsRecordedPerGoalWrite) {
   Rig rig;
   rig.start();
   std::vector<LatencySample> seen;
@@ -187,7 +187,7 @@ TEST(Driver, LatencyIsRecordedPerGoalWrite) {
   EXPECT_NEAR(rig.driver.latency().quantile_s(0.5), 0.002, 1e-12);
 }
 
-TEST(Driver, WatchdogTorqueOffThenBackOnTargets) {
+TEST(HwDriver, WatchdogTorqueOffThenBackOnTargets) {
   DriverOptions o;
   o.watchdog_action = WatchdogAction::TorqueOff;
   o.watchdog_timeout_s = 0.5;
@@ -208,7 +208,7 @@ TEST(Driver, WatchdogTorqueOffThenBackOnTargets) {
   EXPECT_EQ(rig.goal(1), dx().position_ticks(0.3));
 }
 
-TEST(Driver, WatchdogHoldFreezesTheGoalAtThePresentPosition) {
+TEST(HwDriver, WatchdogHoldFreezesTheGoalAtThePresentPosition) {
   DriverOptions o;
   o.watchdog_timeout_s = 0.5;
   Rig rig({}, o);
@@ -225,7 +225,7 @@ TEST(Driver, WatchdogHoldFreezesTheGoalAtThePresentPosition) {
   EXPECT_EQ(rig.table(1)[reg::kTorqueEnable.address], 1);
 }
 
-TEST(Driver, OverheatingTurnsThatServoOffAndKeepsItOff) {
+TEST(HwDriver, OverheatingTurnsThatServoOffAndKeepsItOff) {
   Rig rig;
   rig.start();
   for (size_t i = 0; i < rig.sim.size(); ++i)
@@ -243,7 +243,7 @@ TEST(Driver, OverheatingTurnsThatServoOffAndKeepsItOff) {
   EXPECT_EQ(rig.goal(1), dx().position_ticks(0.2));
 }
 
-TEST(Driver, AVanishedServoIsHeldAndProbedWhileTheRestGoOn) {
+TEST(HwDriver, AVanishedServoIsHeldAndProbedWhileTheRestGoOn) {
   sim::SimConfig c;
   c.faults.vanish_id = 8;
   c.faults.vanish_at_s = 0.3;
@@ -276,7 +276,7 @@ TEST(Driver, AVanishedServoIsHeldAndProbedWhileTheRestGoOn) {
   EXPECT_NE(rig.driver.take_events().back().find("answers again"), std::string::npos);
 }
 
-TEST(Driver, DeactivateTurnsEveryTorqueOff) {
+TEST(HwDriver, DeactivateTurnsEveryTorqueOff) {
   Rig rig;
   rig.start();
   EXPECT_EQ(rig.driver.deactivate(), 3u);

@@ -6,7 +6,7 @@
 
 using namespace conbe::hw;
 
-TEST(ErrorBits, EveryBitHasItsName) {
+TEST(HwErrorBits, EveryBitHasItsName) {
   const char* names[] = {"input_voltage", "angle_limit", "overheating", "range", "checksum", "overload",
                          "instruction"};
   for (unsigned b = 0; b < 7; ++b) {
@@ -22,7 +22,7 @@ TEST(ErrorBits, EveryBitHasItsName) {
   EXPECT_EQ(describe_error_bits(0x80), "bit7");
 }
 
-TEST(ErrorBits, Policy) {
+TEST(HwErrorBits, Policy) {
   EXPECT_TRUE(needs_torque_off(0x04));
   EXPECT_TRUE(needs_torque_off(0x20));
   EXPECT_FALSE(needs_torque_off(0x01 | 0x02 | 0x08 | 0x10 | 0x40));
@@ -31,7 +31,7 @@ TEST(ErrorBits, Policy) {
   EXPECT_FALSE(worth_retry(0x01 | 0x02 | 0x04 | 0x08 | 0x20));
 }
 
-TEST(ErrorBits, EveryErrorByteSurvivesTheParser) {
+TEST(HwErrorBits, EveryErrorByteSurvivesTheParser) {
   for (unsigned err = 0; err <= 0x7F; ++err) {
     Bytes s;
     ASSERT_EQ(encode_status(1, static_cast<uint8_t>(err), {}, s), EncodeResult::Ok);

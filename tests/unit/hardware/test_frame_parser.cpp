@@ -26,7 +26,7 @@ std::vector<Frame> drain(FrameParser& p, int* checksum_errors = nullptr) {
 }
 }  // namespace
 
-TEST(FrameParser, ParsesOneStatus) {
+TEST(HwFrameParser, ParsesOneStatus) {
   FrameParser p;
   p.push(status(7, 0, {0x20, 0x00}));
   auto frames = drain(p);
@@ -37,7 +37,7 @@ TEST(FrameParser, ParsesOneStatus) {
   EXPECT_EQ(p.buffered(), 0u);
 }
 
-TEST(FrameParser, ByteByByte) {
+TEST(HwFrameParser, ByteByByte) {
   FrameParser p;
   const Bytes s = status(3, 0x24, {1, 2, 3});
   std::vector<Frame> frames;
@@ -51,7 +51,7 @@ TEST(FrameParser, ByteByByte) {
   EXPECT_EQ(frames[0].params, (Bytes{1, 2, 3}));
 }
 
-TEST(FrameParser, ResyncsOnLeadingNoise) {
+TEST(HwFrameParser, ResyncsOnLeadingNoise) {
   FrameParser p;
   Bytes noise = {0x00, 0x13, 0xFF, 0x42, 0xFF, 0xFF, 0xFF};  // stray FFs and a lone FF FF FF
   p.push(noise);
@@ -63,7 +63,7 @@ TEST(FrameParser, ResyncsOnLeadingNoise) {
   EXPECT_GE(p.counters().garbage_bytes, 6u);
 }
 
-TEST(FrameParser, DropsImplausibleHeaders) {
+TEST(HwFrameParser, DropsImplausibleHeaders) {
   FrameParser p;
   // ID 0xFE (broadcast never answers), LEN 0xFB (> 250), ERR 0x80 (bit 7): all garbage for a status.
   p.push(Bytes{0xFF, 0xFF, 0xFE, 0x02, 0x00, 0x00});
@@ -75,7 +75,7 @@ TEST(FrameParser, DropsImplausibleHeaders) {
   EXPECT_EQ(frames[0].id, 2);
 }
 
-TEST(FrameParser, ChecksumErrorThenNextFrame) {
+TEST(HwFrameParser, ChecksumErrorThenNextFrame) {
   FrameParser p;
   Bytes bad = status(4, 0, {0x10, 0x20});
   bad.back() ^= 0x01;
@@ -89,7 +89,7 @@ TEST(FrameParser, ChecksumErrorThenNextFrame) {
   EXPECT_EQ(p.counters().checksum_errors, 1u);
 }
 
-TEST(FrameParser, FindsFrameHiddenInsideBadOne) {
+TEST(HwFrameParser, FindsFrameHiddenInsideBadOne) {
   // A corrupted LEN swallows a real frame; dropping one byte at a time finds it again.
   FrameParser p;
   Bytes s = status(6, 0, {1, 2});
@@ -101,7 +101,7 @@ TEST(FrameParser, FindsFrameHiddenInsideBadOne) {
   EXPECT_EQ(frames[0].id, 6);
 }
 
-TEST(FrameParser, DiscardsEcho) {
+TEST(HwFrameParser, DiscardsEcho) {
   FrameParser p;
   Bytes read;
   ASSERT_EQ(encode_read(1, 36, 2, read), EncodeResult::Ok);
@@ -115,7 +115,7 @@ TEST(FrameParser, DiscardsEcho) {
   EXPECT_FALSE(p.echo_pending());
 }
 
-TEST(FrameParser, DiscardsEchoArrivingInPieces) {
+TEST(HwFrameParser, DiscardsEchoArrivingInPieces) {
   FrameParser p;
   Bytes write;
   const uint8_t data[] = {1};
@@ -131,7 +131,7 @@ TEST(FrameParser, DiscardsEchoArrivingInPieces) {
   EXPECT_EQ(frames[0].id, 2);
 }
 
-TEST(FrameParser, EchoOfSyncWriteDiscarded) {
+TEST(HwFrameParser, EchoOfSyncWriteDiscarded) {
   // SYNC_WRITE's 0x83 would fail the status check anyway; the echo path removes it whole.
   FrameParser p;
   std::vector<SyncWriteEntry> e = {{1, {0, 2}}, {2, {0, 2}}};
@@ -144,7 +144,7 @@ TEST(FrameParser, EchoOfSyncWriteDiscarded) {
   EXPECT_EQ(p.counters().garbage_bytes, 0u);
 }
 
-TEST(FrameParser, WithoutEchoConfiguredAReadEchoIsNotAReply) {
+TEST(HwFrameParser, WithoutEchoConfiguredAReadEchoIsNotAReply) {
   // Without expect_echo, our READ instruction (FF FF 01 04 02 24 02 D2) parses as a status frame
   // from id 1 with ERR 0x02 and two params: the reason the driver must be told about the echo.
   FrameParser p;
@@ -156,7 +156,7 @@ TEST(FrameParser, WithoutEchoConfiguredAReadEchoIsNotAReply) {
   EXPECT_EQ(frames[0].code, 0x02);
 }
 
-TEST(FrameParser, InstructionKind) {
+TEST(HwFrameParser, InstructionKind) {
   FrameParser p(FrameKind::Instruction);
   Bytes sync;
   std::vector<SyncWriteEntry> e = {{1, {0, 2}}};
@@ -170,7 +170,7 @@ TEST(FrameParser, InstructionKind) {
   EXPECT_EQ(frames[0].code, 0x83);
 }
 
-TEST(FrameParser, RandomNoiseBetweenFramesNeverLosesACleanFrame) {
+TEST(HwFrameParser, RandomNoiseBetweenFramesNeverLosesACleanFrame) {
   std::mt19937 rng(42);
   FrameParser p;
   int sent = 0;

@@ -5,7 +5,7 @@
 
 using namespace conbe::hw;
 
-TEST(Protocol1, WriteOneByte) {
+TEST(HwProtocol1, WriteOneByte) {
   Bytes out;
   const uint8_t data[] = {0x64};
   ASSERT_EQ(encode_write(1, 0x0C, data, out), EncodeResult::Ok);
@@ -15,7 +15,7 @@ TEST(Protocol1, WriteOneByte) {
 // The manual's example "FF FF 01 05 03 0C 64 AA DC": LEN 05 means three parameters, so it is a WRITE
 // to id 1 of the two bytes 0x64 0xAA at address 0x0C (shared/reference/dynamixel.md calls it "value
 // 0x64", which alone would give LEN 04), and DC = ~(01+05+03+0C+64+AA) & FF.
-TEST(Protocol1, ManualExampleBytesFfFf0105030C64AaDc) {
+TEST(HwProtocol1, ManualExampleBytesFfFf0105030C64AaDc) {
   Bytes out;
   const uint8_t data[] = {0x64, 0xAA};
   ASSERT_EQ(encode_write(1, 0x0C, data, out), EncodeResult::Ok);
@@ -24,13 +24,13 @@ TEST(Protocol1, ManualExampleBytesFfFf0105030C64AaDc) {
   EXPECT_EQ(checksum(body), 0xDC);
 }
 
-TEST(Protocol1, Ping) {
+TEST(HwProtocol1, Ping) {
   Bytes out;
   ASSERT_EQ(encode_ping(1, out), EncodeResult::Ok);
   EXPECT_EQ(out, (Bytes{0xFF, 0xFF, 0x01, 0x02, 0x01, 0xFB}));  // manual's PING example
 }
 
-TEST(Protocol1, ReadPresentPosition) {
+TEST(HwProtocol1, ReadPresentPosition) {
   Bytes out;
   ASSERT_EQ(encode_read(1, 0x24, 2, out), EncodeResult::Ok);  // manual: FF FF 01 04 02 24 02 D2
   EXPECT_EQ(out, (Bytes{0xFF, 0xFF, 0x01, 0x04, 0x02, 0x24, 0x02, 0xD2}));
@@ -38,7 +38,7 @@ TEST(Protocol1, ReadPresentPosition) {
   EXPECT_EQ(encode_read(kBroadcastId, 0x24, 2, out), EncodeResult::BadId);
 }
 
-TEST(Protocol1, RegWriteAndAction) {
+TEST(HwProtocol1, RegWriteAndAction) {
   Bytes out;
   const uint8_t data[] = {0x00, 0x02};
   ASSERT_EQ(encode_reg_write(1, 0x1E, data, out), EncodeResult::Ok);
@@ -47,13 +47,13 @@ TEST(Protocol1, RegWriteAndAction) {
   EXPECT_EQ(out, (Bytes{0xFF, 0xFF, 0xFE, 0x02, 0x05, 0xFA}));  // manual's ACTION example
 }
 
-TEST(Protocol1, Reset) {
+TEST(HwProtocol1, Reset) {
   Bytes out;
   ASSERT_EQ(encode_reset(0, out), EncodeResult::Ok);
   EXPECT_EQ(out, (Bytes{0xFF, 0xFF, 0x00, 0x02, 0x06, 0xF7}));
 }
 
-TEST(Protocol1, SyncWriteManualExample) {
+TEST(HwProtocol1, SyncWriteManualExample) {
   // Manual: four servos, goal position + moving speed (address 0x1E, 4 bytes each).
   std::vector<SyncWriteEntry> e = {
       {0, {0x10, 0x00, 0x50, 0x01}},
@@ -70,7 +70,7 @@ TEST(Protocol1, SyncWriteManualExample) {
   EXPECT_EQ(out[3], (4 + 1) * 4 + 4);  // LEN = (L + 1) * N + 4
 }
 
-TEST(Protocol1, SyncWriteNineGoalPositionsIs35Bytes) {
+TEST(HwProtocol1, SyncWriteNineGoalPositionsIs35Bytes) {
   std::vector<SyncWriteEntry> e;
   for (uint8_t id = 1; id <= 9; ++id) e.push_back({id, {0x00, 0x02}});
   Bytes out;
@@ -78,7 +78,7 @@ TEST(Protocol1, SyncWriteNineGoalPositionsIs35Bytes) {
   EXPECT_EQ(out.size(), 35u);  // the reference's 350 us at 1 Mbps
 }
 
-TEST(Protocol1, SyncWriteRejectsBadEntries) {
+TEST(HwProtocol1, SyncWriteRejectsBadEntries) {
   Bytes out;
   std::vector<SyncWriteEntry> wrong_size = {{1, {0x00}}};
   EXPECT_EQ(encode_sync_write(30, 2, wrong_size, out), EncodeResult::BadLength);
@@ -89,7 +89,7 @@ TEST(Protocol1, SyncWriteRejectsBadEntries) {
   EXPECT_EQ(encode_sync_write(30, 2, too_many, out), EncodeResult::TooManyParams);
 }
 
-TEST(Protocol1, WriteRejectsBadIdAndSize) {
+TEST(HwProtocol1, WriteRejectsBadIdAndSize) {
   Bytes out;
   const uint8_t one[] = {1};
   EXPECT_EQ(encode_write(0xFF, 3, one, out), EncodeResult::BadId);
@@ -98,14 +98,14 @@ TEST(Protocol1, WriteRejectsBadIdAndSize) {
   EXPECT_EQ(encode_write(1, 3, big, out), EncodeResult::TooManyParams);
 }
 
-TEST(Protocol1, StatusPacket) {
+TEST(HwProtocol1, StatusPacket) {
   Bytes out;
   const uint8_t params[] = {0x20, 0x00};
   ASSERT_EQ(encode_status(1, 0, params, out), EncodeResult::Ok);  // manual: FF FF 01 04 00 20 00 DA
   EXPECT_EQ(out, (Bytes{0xFF, 0xFF, 0x01, 0x04, 0x00, 0x20, 0x00, 0xDA}));
 }
 
-TEST(Protocol1, KnownInstructions) {
+TEST(HwProtocol1, KnownInstructions) {
   for (uint8_t c : {0x01, 0x02, 0x03, 0x04, 0x05, 0x06, 0x83}) EXPECT_TRUE(is_known_instruction(c)) << int(c);
   for (uint8_t c : {0x00, 0x07, 0x82, 0x92, 0x55}) EXPECT_FALSE(is_known_instruction(c)) << int(c);
 }

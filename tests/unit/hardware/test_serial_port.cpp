@@ -27,7 +27,7 @@ struct Pty {
 };
 }  // namespace
 
-TEST(SerialPort, OpensPtyAt1MbpsAndMovesBytes) {
+TEST(HwSerialPort, OpensPtyAt1MbpsAndMovesBytes) {
   Pty pty;
   SerialPort port(pty.slave, 1e6);
   EXPECT_FALSE(port.custom_baud());
@@ -47,14 +47,14 @@ TEST(SerialPort, OpensPtyAt1MbpsAndMovesBytes) {
   EXPECT_EQ(std::memcmp(in, reply, 8), 0);
 }
 
-TEST(SerialPort, CustomBaudThroughTermios2) {
+TEST(HwSerialPort, CustomBaudThroughTermios2) {
   Pty pty;
   SerialPort port(pty.slave, 250000);  // not a Bxxx constant
   EXPECT_TRUE(port.custom_baud());
   EXPECT_DOUBLE_EQ(port.baud_bps(), 250000);
 }
 
-TEST(SerialPort, ReadTimesOutAtTheDeadline) {
+TEST(HwSerialPort, ReadTimesOutAtTheDeadline) {
   Pty pty;
   SerialPort port(pty.slave, 1e6);
   uint8_t in[4];
@@ -67,7 +67,7 @@ TEST(SerialPort, ReadTimesOutAtTheDeadline) {
   EXPECT_LT(waited, std::chrono::milliseconds(50));
 }
 
-TEST(SerialPort, MissingDeviceThrowsNamingIt) {
+TEST(HwSerialPort, MissingDeviceThrowsNamingIt) {
   try {
     SerialPort port("/dev/does-not-exist-conbe", 1e6);
     FAIL();

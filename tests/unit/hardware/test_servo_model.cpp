@@ -9,7 +9,7 @@
 
 using namespace conbe::hw;
 
-TEST(ServoModel, KnownModels) {
+TEST(HwServoModel, KnownModels) {
   const ServoModel* dx = find_model("DX-117");
   const ServoModel* rx = find_model("RX-64");
   ASSERT_NE(dx, nullptr);
@@ -22,7 +22,7 @@ TEST(ServoModel, KnownModels) {
   EXPECT_EQ(find_model(uint16_t{12}), nullptr);
 }
 
-TEST(ServoModel, FactoryTable) {
+TEST(HwServoModel, FactoryTable) {
   const ControlTable& t = find_model("DX-117")->defaults;
   EXPECT_EQ(read_register(t, reg::kModelNumber), 117);
   EXPECT_EQ(read_register(t, reg::kBaudRate), 34);
@@ -34,7 +34,7 @@ TEST(ServoModel, FactoryTable) {
   EXPECT_EQ(read_register(find_model("RX-64")->defaults, reg::kModelNumber), 64);
 }
 
-TEST(ServoModel, PositionTicksSpan300Degrees) {
+TEST(HwServoModel, PositionTicksSpan300Degrees) {
   const ServoModel& m = *find_model("DX-117");
   EXPECT_DOUBLE_EQ(m.position_rad(512), 0.0);
   EXPECT_NEAR(m.position_rad(1023) - m.position_rad(0), 300.0 * std::numbers::pi / 180.0, 1e-12);
@@ -45,7 +45,7 @@ TEST(ServoModel, PositionTicksSpan300Degrees) {
   for (uint16_t t : {0, 1, 300, 512, 777, 1023}) EXPECT_EQ(m.position_ticks(m.position_rad(t)), t);
 }
 
-TEST(ServoModel, Speed) {
+TEST(HwServoModel, Speed) {
   const ServoModel& m = *find_model("DX-117");
   const double unit = 0.111 * 2 * std::numbers::pi / 60;
   EXPECT_NEAR(m.speed_rad_s_per_unit, unit, 1e-12);
@@ -59,7 +59,7 @@ TEST(ServoModel, Speed) {
   EXPECT_DOUBLE_EQ(m.moving_speed_rad_s(0), m.no_load_speed_rad_s);
 }
 
-TEST(ServoModel, LoadVoltageTemperatureReturnDelay) {
+TEST(HwServoModel, LoadVoltageTemperatureReturnDelay) {
   EXPECT_NEAR(ServoModel::load_ratio(1023), 1.0, 1e-12);
   EXPECT_NEAR(ServoModel::load_ratio(0x400 | 512), -512 / 1023.0, 1e-12);
   EXPECT_EQ(ServoModel::encode_signed_10bit(-100.0), 0x400 | 100);
@@ -75,7 +75,7 @@ TEST(ServoModel, LoadVoltageTemperatureReturnDelay) {
   EXPECT_EQ(ServoModel::torque_limit_units(NAN), 0);
 }
 
-TEST(ServoModel, BaudRegister) {
+TEST(HwServoModel, BaudRegister) {
   EXPECT_DOUBLE_EQ(baud_bps_from_register(1), 1e6);
   EXPECT_DOUBLE_EQ(baud_bps_from_register(3), 500e3);
   EXPECT_NEAR(baud_bps_from_register(34), 57142.857, 0.01);
@@ -84,7 +84,7 @@ TEST(ServoModel, BaudRegister) {
   EXPECT_FALSE(baud_register_for(3e6).has_value());
 }
 
-TEST(ServoModel, RegisterWordsAreLittleEndian) {
+TEST(HwServoModel, RegisterWordsAreLittleEndian) {
   ControlTable t{};
   write_register(t, reg::kGoalPosition, 0x0302);
   EXPECT_EQ(t[30], 0x02);
@@ -92,7 +92,7 @@ TEST(ServoModel, RegisterWordsAreLittleEndian) {
   EXPECT_EQ(read_register(t, reg::kGoalPosition), 0x0302);
 }
 
-TEST(WireTiming, ReferenceNumbersAt1Mbps) {
+TEST(HwWireTiming, ReferenceNumbersAt1Mbps) {
   EXPECT_NEAR(wire_time_s(35, 1e6), 350e-6, 1e-12);
   // READ of present position: 8 out + 8 back.
   EXPECT_NEAR(reply_timeout_s(8, 8, 1e6, 0.0, 0.0), 160e-6, 1e-12);
