@@ -12,7 +12,6 @@ namespace conbe::cognition {
 
 namespace {
 
-constexpr double kHexPitch = 0.86602540378443864676;  // sqrt(3) / 2
 const cv::Scalar kBlack(0, 0, 0);
 const cv::Scalar kWhite(255, 255, 255);
 
@@ -33,7 +32,7 @@ cv::Point2d centre(const som::Grid& g, std::size_t node, int cell_px) {
 cv::Size map_size(const som::Grid& g, int cell_px) {
   if (g.topology() == som::Topology::Hexagonal) {
     return {static_cast<int>((static_cast<double>(g.cols()) + 0.5) * cell_px + 1),
-            static_cast<int>((static_cast<double>(g.rows() - 1) * kHexPitch + 1.0) * cell_px + 1)};
+            static_cast<int>((static_cast<double>(g.rows() - 1) * som::kHexRowPitch + 1.0) * cell_px + 1)};
   }
   return {static_cast<int>(g.cols()) * cell_px + 1, static_cast<int>(g.rows()) * cell_px + 1};
 }

@@ -5,9 +5,6 @@
 
 namespace conbe::som {
 
-namespace {
-constexpr double kHexRowPitch = 0.86602540378443864676;  // sqrt(3) / 2
-}
 
 const char* to_string(Topology topology) {
   return topology == Topology::Hexagonal ? "hexagonal" : "rectangular";

@@ -9,9 +9,6 @@
 
 namespace conbe::som {
 
-namespace {
-constexpr double kHexRowPitch = 0.86602540378443864676;  // sqrt(3) / 2, as in grid.cpp
-}
 
 Som::Som(Grid grid, std::size_t dim) : grid_(grid) {
   if (dim == 0) throw std::invalid_argument("SOM input dimension must be >= 1");

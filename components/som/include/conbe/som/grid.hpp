@@ -15,6 +15,9 @@ namespace conbe::som {
 
 enum class Topology { Rectangular, Hexagonal };
 
+/// Row pitch of the hexagonal lattice, sqrt(3) / 2 (neighbouring nodes at distance 1).
+inline constexpr double kHexRowPitch = 0.86602540378443864676;
+
 /// Which nodes count as adjacent for the topographic error (2-21).
 ///   Lattice: nodes at lattice distance 1 (4-neighbourhood on rectangular, 6 on hexagonal). Default.
 ///   Moore:   rectangular 8-neighbourhood (diagonals too); on hexagonal the same as Lattice.
