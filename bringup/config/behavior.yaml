@@ -12,8 +12,10 @@ selection: argmax
 # seed of the sampler (selection: sample).
 seed: 2
 
-# gain of (b_X - e_j) in (4-34), dimensionless; 1 is the thesis's equation.
-factor_gain: 1.0
+# gain g of (b_X - e_j) in (4-34), dimensionless; 1 is the thesis's equation. Our default 2, for the
+# same reason as emotion.yaml's: at g = 1 a diffuse Emotion_{k+1} mixes the negative emotions'
+# columns into liking phases (alert while approaching the green ball); see docs/expression.md.
+factor_gain: 2.0
 
 # none: the factors as cognition gives them (thesis); minmax: b and e each stretched per frame to [0, 1].
 factor_scaling: none

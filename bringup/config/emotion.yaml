@@ -12,8 +12,11 @@ selection: argmax
 # seed of the sampler (selection: sample); same seed + same inputs = same expressions.
 seed: 1
 
-# gain of (e_A - e_B) in (4-31), dimensionless; 1 is the thesis's equation.
-factor_gain: 1.0
+# gain g of (e_A - e_B) in (4-31), dimensionless; 1 is the thesis's equation. Our default 2: the
+# factors of cognition (mean node similarities, sparse and at most ~0.6, docs/cognition.md) give
+# (4-31) too little drive at g = 1 (the probability vector stays diffuse, see docs/expression.md);
+# g = 2 was chosen on the generated condition 1 and 2 datasets.
+factor_gain: 2.0
 
 # none: the affective factors as cognition gives them (thesis); minmax: stretched per frame so the
 # smallest is 0 and the largest 1 before (4-31).

@@ -237,8 +237,17 @@ int main(int argc, char** argv) {
 
     node.log().info("waiting for the chain to connect");
     const auto graph_timeout = std::chrono::milliseconds(static_cast<int64_t>(p.get_double("graph_timeout_s") * 1000));
-    if (!node.wait_for_topics({"dopamine", "motivation", "factors", "emotion"}, graph_timeout)) {
-      throw std::runtime_error("the chain did not connect within graph_timeout_s (see " + logs.string() + ")");
+    const auto graph_deadline = Clock::now() + graph_timeout;
+    while (!node.wait_for_topics({"dopamine", "motivation", "factors", "emotion"}, std::chrono::milliseconds(250))) {
+      for (auto& c : run->chain) {
+        if (auto code = c->poll()) {
+          throw std::runtime_error(c->name() + " exited with code " + std::to_string(*code) + " before the chain connected (see " +
+                                   (logs / (c->name() + ".log")).string() + ")");
+        }
+      }
+      if (Clock::now() > graph_deadline) {
+        throw std::runtime_error("the chain did not connect within graph_timeout_s (see " + logs.string() + ")");
+      }
     }
     std::vector<std::string> replay_overrides{"dataset:=" + dataset.string(), "mode:=lockstep", "terminal_topics:=[behavior]",
                                               "lockstep_camera:=" + p.get_string("lockstep_camera"),

@@ -9,3 +9,8 @@ conbe_add_gtest(expression_config_tests
   SOURCES config_test.cpp experiment_one_test.cpp
   LIBS conbe_behavior_config conbe_emotion_config
   LABELS unit)
+
+conbe_add_gtest(expression_cognition_tests
+  SOURCES experiment_one_cognition_test.cpp
+  LIBS conbe_emotion_config conbe_cognition
+  LABELS unit)

@@ -1,0 +1,102 @@
+#include "chain_run.hpp"
+
+#include "conbe/report/timeline_csv.hpp"
+#include "conbe/testing/process.hpp"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+
+namespace conbe::replay_tests {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::vector<std::string> kChain{"conbe-dataset", "conbe-replay",  "conbe-dopamine", "conbe-motivation",
+                                      "conbe-cognition", "conbe-emotion", "conbe-behavior", "conbe-report"};
+
+fs::path cache_dir() { return fs::path(CONBE_BUILD_DIR) / "replay-expression"; }
+
+/// Newest modification time of the chain's executables and configs.
+fs::file_time_type newest_input() {
+  fs::file_time_type newest{};
+  for (const auto& exe : kChain) newest = std::max(newest, fs::last_write_time(testing::bin(exe)));
+  for (const auto& entry : fs::directory_iterator(fs::path(CONBE_SOURCE_DIR) / "bringup" / "config")) {
+    newest = std::max(newest, fs::last_write_time(entry.path()));
+  }
+  return newest;
+}
+
+bool fresh(const fs::path& file, fs::file_time_type newest) { return fs::exists(file) && fs::last_write_time(file) > newest; }
+
+class FileLock {
+ public:
+  explicit FileLock(const fs::path& path) : fd_(::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644)) {
+    if (fd_ >= 0) ::flock(fd_, LOCK_EX);
+  }
+  ~FileLock() {
+    if (fd_ >= 0) {
+      ::flock(fd_, LOCK_UN);
+      ::close(fd_);
+    }
+  }
+  FileLock(const FileLock&) = delete;
+  FileLock& operator=(const FileLock&) = delete;
+
+ private:
+  int fd_;
+};
+
+bool run(std::vector<std::string> argv, std::chrono::seconds timeout, std::string& error) {
+  testing::Process p(std::move(argv));
+  const auto code = p.wait(timeout);
+  if (!code || *code != 0) {
+    error = "exit " + (code ? std::to_string(*code) : std::string("timeout")) + ":\n" + p.output();
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+bool chain_built() {
+  for (const auto& exe : kChain) {
+    if (!fs::exists(testing::bin(exe))) return false;
+  }
+  return true;
+}
+
+std::optional<std::vector<report::TimelineRow>> chain_timeline(int condition, const std::string& mode, std::string& error) {
+  fs::create_directories(cache_dir());
+  FileLock lock(cache_dir() / "lock");
+  const auto newest = newest_input();
+  const fs::path dataset = cache_dir() / ("condition" + std::to_string(condition));
+  // a dataset depends on the generator only
+  if (!fresh(dataset / "manifest.yaml", fs::last_write_time(testing::bin("conbe-dataset")))) {
+    fs::remove_all(dataset);
+    if (!run({testing::bin("conbe-dataset"), "--out", dataset.string(), "--condition", std::to_string(condition),
+              "--seed", std::to_string(condition)},
+             std::chrono::seconds(300), error)) {
+      return std::nullopt;
+    }
+  }
+  const fs::path out = cache_dir() / ("condition" + std::to_string(condition) + "_" + mode);
+  const fs::path csv = out / "timeline.csv";
+  if (!fresh(csv, newest) || fs::last_write_time(csv) < fs::last_write_time(dataset / "manifest.yaml")) {
+    fs::remove_all(out);
+    if (!run({testing::bin("conbe-report"), "--params", std::string(CONBE_SOURCE_DIR) + "/bringup/config/report.yaml",
+              "dataset:=" + dataset.string(), "output_dir:=" + out.string(), "mode:=" + mode},
+             std::chrono::seconds(600), error)) {
+      return std::nullopt;
+    }
+  }
+  std::ifstream in(csv);
+  return report::read_timeline_csv(in, csv.string());
+}
+
+}  // namespace conbe::replay_tests

@@ -1,0 +1,23 @@
+#pragma once
+// Runs conbe-report (the whole chain as real processes, in lockstep) on a synthetic dataset and
+// returns its timeline. Datasets and timelines are cached under the build dir and redone when an
+// executable or a config is newer, so the tests of this folder share runs; a file lock keeps
+// parallel ctest runs from redoing the same one at once.
+
+#include "conbe/report/timeline.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace conbe::replay_tests {
+
+/// Whether every executable of the chain is built (else the tests skip).
+[[nodiscard]] bool chain_built();
+
+/// The timeline of `condition` (1 or 2) in `mode` ("markov" or "direct"); nullopt with a message in
+/// `error` when the run failed.
+[[nodiscard]] std::optional<std::vector<report::TimelineRow>> chain_timeline(int condition, const std::string& mode,
+                                                                             std::string& error);
+
+}  // namespace conbe::replay_tests
