@@ -7,7 +7,9 @@ mode: markov                    # markov | direct ("without Markov model", Verif
 config_dir: .                   # folder of the components' parameter files (dopamine.yaml, ...)
 bin_dir: ""                     # folder of the conbe-* executables; empty: the folder of conbe-report
 lockstep_camera: hand           # the camera whose frames flow through the chain (dopamine uses the hand camera)
-window: 8                       # frames in flight in lockstep (replay's window, < the Pipeline depth 32)
+window: 1                       # frames in flight in lockstep (replay's window). 1: emotion and behavior are written with
+                                # Qos::State (keep-last 1), which could replace a sample not yet acknowledged when several
+                                # frames are in flight; 1 costs nothing measurable here (docs/expression.md)
 timeout_s: 900.0                # s (wall clock); the run fails after it
 graph_timeout_s: 120.0          # s (wall clock); cognition trains its maps at start-up before it connects
 title: ""                       # picture title; empty: the dataset's name and the mode

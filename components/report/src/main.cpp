@@ -164,7 +164,7 @@ int main(int argc, char** argv) {
       .text("config_dir", std::string(CONBE_REPORT_CONFIG_DIR), "folder of the components' parameter files")
       .text("bin_dir", std::string(""), "folder of the conbe-* executables (empty: this one's)")
       .text("lockstep_camera", std::string("hand"), "the camera the chain's frames come from")
-      .integer("window", 8, 1, 31, "frames", "lockstep: frames in flight (replay's window)")
+      .integer("window", 1, 1, 31, "frames", "lockstep: frames in flight (replay's window); 1 keeps the keep-last-1 State writers lossless")
       .number("timeout_s", 900.0, 1.0, 86400.0, "s", "give up when the run takes longer")
       .number("graph_timeout_s", 120.0, 1.0, 3600.0, "s", "how long to wait for the chain to connect")
       .text("title", std::string(""), "title of the picture (empty: dataset and mode)")
