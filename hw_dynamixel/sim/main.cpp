@@ -2,13 +2,14 @@
 // servos, not a DDS component.
 //
 //   conbe-dxl-sim [--config dxl_sim.yaml] [--bus hw_dynamixel.yaml] [--link PATH] [--dump PATH]
-//                 [--dump-period S] [--seed N] [--fault-ratio R] [--rt-priority P]
+//                 [--dump-period S] [--seed N] [--fault-ratio R] [--rt-priority P] [--spin-us N]
 //
 // Prints "conbe-dxl-sim: serving N servos on /dev/pts/K" once the port is ready; --link makes PATH a
 // symlink to it (removed at exit). --dump writes every servo's control table and fault counters as
 // JSON (atomically, every --dump-period seconds, and at exit). --fault-ratio R splits R evenly over
 // dropped replies, corrupted bytes and error bits. --rt-priority P asks for SCHED_FIFO P (best effort) so
-// the reply timing holds on a loaded machine. SIGINT/SIGTERM: final dump, clean exit.
+// the reply timing holds on a loaded machine; --spin-us N busy-waits the last N us before each reply
+// instead of sleeping (precise, costs CPU: for benchmarks). SIGINT/SIGTERM: final dump, clean exit.
 #include "sim_bus.hpp"
 #include "pty.hpp"
 
@@ -39,6 +40,7 @@ struct Options {
   std::optional<uint64_t> seed;
   std::optional<double> fault_ratio;
   int rt_priority = 0;
+  double spin_us = 0;
 };
 
 Options parse(int argc, char** argv) {
@@ -57,9 +59,10 @@ Options parse(int argc, char** argv) {
     else if (a == "--seed") o.seed = std::stoull(value());
     else if (a == "--fault-ratio") o.fault_ratio = std::stod(value());
     else if (a == "--rt-priority") o.rt_priority = std::stoi(value());
+    else if (a == "--spin-us") o.spin_us = std::stod(value());
     else if (a == "--help" || a == "-h") {
       std::cout << "conbe-dxl-sim [--config FILE] [--bus FILE] [--link PATH] [--dump PATH] [--dump-period S] "
-                   "[--seed N] [--fault-ratio R] [--rt-priority P]\n";
+                   "[--seed N] [--fault-ratio R] [--rt-priority P] [--spin-us N]\n";
       std::exit(0);
     } else {
       throw std::invalid_argument("unknown argument '" + a + "'");
@@ -78,7 +81,15 @@ void write_dump(const std::string& path, const nlohmann::json& j) {
   std::filesystem::rename(tmp, path);
 }
 
-void sleep_until(SimClock::time_point t) {
+/// Sleeps until `t`; with `spin` > 0 it sleeps until t - spin and busy-waits the rest (a wake-up from
+/// sleep costs tens of microseconds, a reply at 1 Mbps only a hundred).
+void sleep_until(SimClock::time_point t, SimClock::duration spin) {
+  if (spin > SimClock::duration::zero()) {
+    if (t - spin > SimClock::now()) sleep_until(t - spin, SimClock::duration::zero());
+    while (SimClock::now() < t) {
+    }
+    return;
+  }
   const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(t.time_since_epoch()).count();
   timespec ts{static_cast<time_t>(ns / 1'000'000'000), static_cast<long>(ns % 1'000'000'000)};
   while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
@@ -127,6 +138,7 @@ int run(const Options& o) {
             << (o.link.empty() ? "" : " (link " + o.link + ")") << std::endl;
 
   auto next_dump = start + std::chrono::duration_cast<SimClock::duration>(std::chrono::duration<double>(o.dump_period_s));
+  const auto spin = std::chrono::duration_cast<SimClock::duration>(std::chrono::duration<double, std::micro>(o.spin_us));
   std::vector<uint8_t> buf(4096);
   bool running = true;
   while (running) {
@@ -139,7 +151,7 @@ int run(const Options& o) {
       if (n > 0) {
         const auto arrival = SimClock::now();
         for (const conbe::hw::sim::Outgoing& out : bus.receive(std::span<const uint8_t>(buf.data(), static_cast<size_t>(n)), arrival)) {
-          sleep_until(out.due);
+          sleep_until(out.due, spin);
           if (::write(pty.master(), out.bytes.data(), out.bytes.size()) < 0 && errno != EAGAIN)
             throw std::runtime_error(std::string("write: ") + std::strerror(errno));
         }

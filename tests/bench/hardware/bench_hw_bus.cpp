@@ -4,7 +4,8 @@
 //
 //   conbe-bench-hw-bus [cycles] [--rt] [--no-wire-timing]
 //     cycles            per case (default 2000)
-//     --rt              SCHED_FIFO for both ends (best effort)
+//     --rt              SCHED_FIFO for both ends (best effort), and the simulator busy-waits the
+//                       last 150 us before each reply instead of sleeping
 //     --no-wire-timing  the simulator answers at once: what the pty and scheduling alone cost
 //
 // Cases: the reference cycle (SYNC_WRITE of goal positions, 35 bytes, then 9 READs of the present
@@ -73,6 +74,8 @@ int main(int argc, char** argv) {
   if (rt) {
     sim_argv.push_back("--rt-priority");
     sim_argv.push_back("30");
+    sim_argv.push_back("--spin-us");  // precise reply times: busy-wait the last 150 us
+    sim_argv.push_back("150");
   }
   conbe::testing::Process sim(sim_argv);
   if (!sim.wait_for_output("serving", std::chrono::seconds(10))) {
