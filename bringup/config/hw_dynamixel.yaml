@@ -2,7 +2,7 @@
 # Parameters of the component; `servos` is also read by conbe-dxl-sim (dxl_sim.yaml) so both agree
 # on the chain. Units in the key names; SI (rad, rad/s, s) everywhere.
 
-port: /tmp/conbe-dxl          # serial device: /dev/ttyUSB0 on the robot; the simulator's --link here
+port: /dev/ttyUSB0            # serial device of the RS-485 adapter; sim.yaml overrides it with the simulator's --link
 port_wait_s: 5.0              # s, wait this long for the port to appear (the simulator starts first)
 baud_bps: 1000000             # bit/s; Tables 3.1/3.2: 7343 bps .. 1 Mbps; 1 Mbps = baud register 1
 echo: false                   # true for an adapter that echoes its own transmission
