@@ -2,6 +2,7 @@
 # port, bus transactions, the driver's cycle), the simulator, and the bus component process.
 add_library(conbe_hw_dynamixel STATIC
   src/protocol1.cpp
+  src/protocol2.cpp
   src/frame_parser.cpp
   src/error_bits.cpp
   src/servo_model.cpp
@@ -31,6 +32,7 @@ if(CONBE_CLANGXX)
       ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_status_parser.cpp
       ${CMAKE_CURRENT_SOURCE_DIR}/src/frame_parser.cpp
       ${CMAKE_CURRENT_SOURCE_DIR}/src/protocol1.cpp
+      ${CMAKE_CURRENT_SOURCE_DIR}/src/protocol2.cpp
       ${CMAKE_CURRENT_SOURCE_DIR}/src/error_bits.cpp)
     add_custom_command(
       OUTPUT ${CONBE_FUZZ_STATUS_PARSER}

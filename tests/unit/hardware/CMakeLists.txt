@@ -1,5 +1,5 @@
 conbe_add_gtest(test_hw_protocol1
-  SOURCES test_protocol1.cpp test_frame_parser.cpp test_error_bits.cpp
+  SOURCES test_protocol1.cpp test_protocol2.cpp test_frame_parser.cpp test_error_bits.cpp
   LIBS conbe_hw_dynamixel
   LABELS unit)
 conbe_add_gtest(test_hw_driver

@@ -1,0 +1,75 @@
+#pragma once
+// Dynamixel Protocol 2.0 (X-series), offered beside Protocol 1.0 with the same shapes: encoders that
+// return EncodeResult and fill Bytes, and a streaming parser with FrameParser's interface (push, next
+// -> ParseResult + Frame, expect_echo, reset, counters). No servo of Conbe-I speaks it; it is here so
+// an X-series joint could join the bus driver later.
+//
+//   FF FF FD 00 ID LEN_L LEN_H INST P... CRC_L CRC_H
+//   LEN = parameter bytes (after stuffing) + 3; CRC-16 (poly 0x8005, init 0, not reflected) over
+//   everything before it; byte stuffing FF FF FD -> FF FF FD FD inside the instruction+parameters;
+//   status INST = 0x55 followed by the ERR byte.
+
+#include "conbe/hw_dynamixel/frame_parser.hpp"
+#include "conbe/hw_dynamixel/protocol1.hpp"
+
+#include <cstdint>
+#include <deque>
+#include <span>
+
+namespace conbe::hw::p2 {
+
+enum class Instruction : uint8_t {
+  Ping = 0x01,
+  Read = 0x02,
+  Write = 0x03,
+  RegWrite = 0x04,
+  Action = 0x05,
+  Reboot = 0x08,
+  Status = 0x55,
+  SyncRead = 0x82,
+  SyncWrite = 0x83,
+  BulkRead = 0x92,
+  BulkWrite = 0x93,
+};
+
+[[nodiscard]] uint16_t crc16(std::span<const uint8_t> bytes);
+/// FF FF FD -> FF FF FD FD.
+[[nodiscard]] Bytes stuff(std::span<const uint8_t> bytes);
+/// The inverse (FF FF FD FD -> FF FF FD).
+[[nodiscard]] Bytes unstuff(std::span<const uint8_t> bytes);
+
+/// Any packet: `code` is the instruction (0x55 for a status, whose first parameter is ERR).
+[[nodiscard]] EncodeResult encode_packet(uint8_t id, uint8_t code, std::span<const uint8_t> params, Bytes& out);
+[[nodiscard]] EncodeResult encode_ping(uint8_t id, Bytes& out);
+[[nodiscard]] EncodeResult encode_read(uint8_t id, uint16_t address, uint16_t length, Bytes& out);
+[[nodiscard]] EncodeResult encode_write(uint8_t id, uint16_t address, std::span<const uint8_t> data, Bytes& out);
+[[nodiscard]] EncodeResult encode_sync_read(uint16_t address, uint16_t length, std::span<const uint8_t> ids, Bytes& out);
+[[nodiscard]] EncodeResult encode_sync_write(uint16_t address, uint16_t length, std::span<const SyncWriteEntry> entries,
+                                             Bytes& out);
+[[nodiscard]] EncodeResult encode_status(uint8_t id, uint8_t error, std::span<const uint8_t> params, Bytes& out);
+
+/// Streaming parser of Protocol 2.0 frames. Frame::code is the instruction, or for a status frame
+/// (0x55) the ERR byte, with the parameters after it (unstuffed), as FrameParser gives them.
+class FrameParser2 {
+ public:
+  explicit FrameParser2(FrameKind kind = FrameKind::Status) : kind_(kind) {}
+  void push(std::span<const uint8_t> bytes) { buf_.insert(buf_.end(), bytes.begin(), bytes.end()); }
+  [[nodiscard]] ParseResult next(Frame& out);
+  void expect_echo(std::span<const uint8_t> sent) { echo_.assign(sent.begin(), sent.end()); }
+  [[nodiscard]] bool echo_pending() const { return !echo_.empty(); }
+  void reset() {
+    buf_.clear();
+    echo_.clear();
+  }
+  [[nodiscard]] size_t buffered() const { return buf_.size(); }
+  [[nodiscard]] const ParserCounters& counters() const { return counters_; }
+
+ private:
+  void drop(size_t n, bool garbage);
+  FrameKind kind_;
+  std::deque<uint8_t> buf_;
+  Bytes echo_;
+  ParserCounters counters_;
+};
+
+}  // namespace conbe::hw::p2
