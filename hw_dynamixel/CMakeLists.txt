@@ -13,7 +13,7 @@ add_library(conbe_hw_dynamixel STATIC
   src/latency_stats.cpp
   src/driver.cpp)
 target_include_directories(conbe_hw_dynamixel PUBLIC include)
-target_link_libraries(conbe_hw_dynamixel PUBLIC yaml-cpp Threads::Threads)
+target_link_libraries(conbe_hw_dynamixel PUBLIC conbe_config yaml-cpp Threads::Threads)
 
 # libFuzzer target for the status parser: needs clang (the project's compiler may be g++), so it is
 # built by a custom command only when clang++ accepts -fsanitize=fuzzer.

@@ -179,7 +179,7 @@ int run(const Options& o) {
 int main(int argc, char** argv) {
   try {
     return run(parse(argc, argv));
-  } catch (const conbe::hw::BusConfigError& e) {
+  } catch (const conbe::rt::ConfigError& e) {
     std::cerr << "conbe-dxl-sim: config error: " << e.what() << std::endl;
     return 2;
   } catch (const std::exception& e) {

@@ -2,8 +2,6 @@
 
 #include "conbe/hw_dynamixel/error_bits.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -227,88 +225,62 @@ nlohmann::json SimBus::dump(SimClock::time_point now) const {
   };
 }
 
-namespace {
-double number(const YAML::Node& n, const std::string& file, const std::string& key, double lo, double hi) {
-  try {
-    const double v = n.as<double>();
-    if (!(v >= lo && v <= hi)) throw BusConfigError("");
-    return v;
-  } catch (const std::exception&) {
-    throw BusConfigError(file + ":" + std::to_string(n.Mark().line + 1) + ": key '" + key + "': expected a number in [" +
-                         std::to_string(lo) + ", " + std::to_string(hi) + "], got '" + (n.IsScalar() ? n.Scalar() : "?") + "'");
-  }
-}
-}  // namespace
-
 SimSetup load_sim_setup(const std::string& sim_file, const std::string& servos_file_override) {
   SimSetup setup;
-  YAML::Node root;
-  if (!sim_file.empty()) {
-    try {
-      root = YAML::LoadFile(sim_file);
-    } catch (const YAML::BadFile&) {
-      throw BusConfigError(sim_file + ": cannot read the file");
-    } catch (const YAML::ParserException& e) {
-      throw BusConfigError(sim_file + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
-    }
-  }
-  const std::string f = sim_file.empty() ? "(defaults)" : sim_file;
-  const std::vector<std::string> allowed = {"bus_config", "baud_bps", "wire_timing", "echo", "return_delay_us",
-                                            "status_return_level", "physics", "faults", "model_number_overrides",
-                                            "initial_rad"};
-  if (root && root.IsMap()) {
-    for (const auto& kv : root) {
-      const std::string k = kv.first.as<std::string>();
-      if (std::find(allowed.begin(), allowed.end(), k) == allowed.end())
-        throw BusConfigError(f + ":" + std::to_string(kv.first.Mark().line + 1) + ": key '" + k + "': unknown key");
-    }
-  }
+  const rt::ConfigNode root = sim_file.empty() ? rt::ConfigNode::load_string("{}", "(defaults)")
+                                               : rt::ConfigNode::load_file(sim_file);
+  root.expect_only({"bus_config", "baud_bps", "wire_timing", "echo", "return_delay_us", "status_return_level", "physics",
+                    "faults", "model_number_overrides", "initial_rad"});
   SimConfig& c = setup.config;
-  if (root["baud_bps"]) c.baud_bps = number(root["baud_bps"], f, "baud_bps", 7343, 3e6);
-  if (root["wire_timing"]) c.wire_timing = root["wire_timing"].as<bool>();
-  if (root["echo"]) c.echo = root["echo"].as<bool>();
-  if (root["return_delay_us"])
-    c.return_delay = ServoModel::return_delay_units(number(root["return_delay_us"], f, "return_delay_us", 0, 508) * 1e-6);
-  if (root["status_return_level"])
-    c.status_return_level = static_cast<uint8_t>(number(root["status_return_level"], f, "status_return_level", 0, 2));
-  if (const YAML::Node p = root["physics"]) {
-    if (p["time_constant_s"]) c.physics.time_constant_s = number(p["time_constant_s"], f, "physics.time_constant_s", 1e-3, 10);
-    if (p["ambient_c"]) c.physics.ambient_c = number(p["ambient_c"], f, "physics.ambient_c", -20, 60);
-    if (p["heat_c_per_load"]) c.physics.heat_c_per_load = number(p["heat_c_per_load"], f, "physics.heat_c_per_load", 0, 200);
-    if (p["thermal_time_constant_s"])
-      c.physics.thermal_time_constant_s = number(p["thermal_time_constant_s"], f, "physics.thermal_time_constant_s", 0.01, 1e5);
-    if (p["supply_v"]) c.physics.supply_v = number(p["supply_v"], f, "physics.supply_v", 0, 25);
+  if (root.has("baud_bps")) c.baud_bps = root.get_in("baud_bps", 7343, 3e6);
+  c.wire_timing = root.get_or<bool>("wire_timing", c.wire_timing);
+  c.echo = root.get_or<bool>("echo", c.echo);
+  if (root.has("return_delay_us"))
+    c.return_delay = ServoModel::return_delay_units(root.get_in("return_delay_us", 0, 508) * 1e-6);
+  if (root.has("status_return_level"))
+    c.status_return_level = static_cast<uint8_t>(root.get_in("status_return_level", 0, 2));
+  if (root.has("physics")) {
+    const rt::ConfigNode p = root.child("physics");
+    p.expect_only({"time_constant_s", "ambient_c", "heat_c_per_load", "thermal_time_constant_s", "supply_v"});
+    Physics& x = c.physics;
+    if (p.has("time_constant_s")) x.time_constant_s = p.get_in("time_constant_s", 1e-3, 10);
+    if (p.has("ambient_c")) x.ambient_c = p.get_in("ambient_c", -20, 60);
+    if (p.has("heat_c_per_load")) x.heat_c_per_load = p.get_in("heat_c_per_load", 0, 200);
+    if (p.has("thermal_time_constant_s")) x.thermal_time_constant_s = p.get_in("thermal_time_constant_s", 0.01, 1e5);
+    if (p.has("supply_v")) x.supply_v = p.get_in("supply_v", 0, 25);
   }
-  if (const YAML::Node q = root["faults"]) {
+  if (root.has("faults")) {
+    const rt::ConfigNode q = root.child("faults");
+    q.expect_only({"seed", "drop_reply_ratio", "corrupt_byte_ratio", "error_bit_ratio", "error_bits_mask", "vanish_id",
+                   "vanish_at_s", "vanish_for_s", "overheat_id", "overheat_at_s"});
     Faults& x = c.faults;
-    if (q["seed"]) x.seed = static_cast<uint64_t>(number(q["seed"], f, "faults.seed", 0, 1e15));
-    if (q["drop_reply_ratio"]) x.drop_reply_ratio = number(q["drop_reply_ratio"], f, "faults.drop_reply_ratio", 0, 1);
-    if (q["corrupt_byte_ratio"]) x.corrupt_byte_ratio = number(q["corrupt_byte_ratio"], f, "faults.corrupt_byte_ratio", 0, 1);
-    if (q["error_bit_ratio"]) x.error_bit_ratio = number(q["error_bit_ratio"], f, "faults.error_bit_ratio", 0, 1);
-    if (q["error_bits_mask"]) x.error_bits_mask = static_cast<uint8_t>(number(q["error_bits_mask"], f, "faults.error_bits_mask", 0, 127));
-    if (q["vanish_id"]) x.vanish_id = static_cast<int>(number(q["vanish_id"], f, "faults.vanish_id", -1, 253));
-    if (q["vanish_at_s"]) x.vanish_at_s = number(q["vanish_at_s"], f, "faults.vanish_at_s", 0, 1e9);
-    if (q["vanish_for_s"]) x.vanish_for_s = number(q["vanish_for_s"], f, "faults.vanish_for_s", 0, 1e9);
-    if (q["overheat_id"]) x.overheat_id = static_cast<int>(number(q["overheat_id"], f, "faults.overheat_id", -1, 253));
-    if (q["overheat_at_s"]) x.overheat_at_s = number(q["overheat_at_s"], f, "faults.overheat_at_s", 0, 1e9);
+    if (q.has("seed")) x.seed = static_cast<uint64_t>(q.get_in("seed", 0, 1e15));
+    if (q.has("drop_reply_ratio")) x.drop_reply_ratio = q.get_in("drop_reply_ratio", 0, 1);
+    if (q.has("corrupt_byte_ratio")) x.corrupt_byte_ratio = q.get_in("corrupt_byte_ratio", 0, 1);
+    if (q.has("error_bit_ratio")) x.error_bit_ratio = q.get_in("error_bit_ratio", 0, 1);
+    if (x.drop_reply_ratio + x.corrupt_byte_ratio + x.error_bit_ratio > 1)
+      q.fail("drop_reply_ratio + corrupt_byte_ratio + error_bit_ratio must not exceed 1");
+    if (q.has("error_bits_mask")) x.error_bits_mask = static_cast<uint8_t>(q.get_in("error_bits_mask", 0, 127));
+    if (q.has("vanish_id")) x.vanish_id = static_cast<int>(q.get_in("vanish_id", -1, 253));
+    if (q.has("vanish_at_s")) x.vanish_at_s = q.get_in("vanish_at_s", 0, 1e9);
+    if (q.has("vanish_for_s")) x.vanish_for_s = q.get_in("vanish_for_s", 0, 1e9);
+    if (q.has("overheat_id")) x.overheat_id = static_cast<int>(q.get_in("overheat_id", -1, 253));
+    if (q.has("overheat_at_s")) x.overheat_at_s = q.get_in("overheat_at_s", 0, 1e9);
   }
-  if (const YAML::Node o = root["model_number_overrides"]) {
-    for (const auto& e : o)
-      c.model_number_overrides.emplace_back(static_cast<uint8_t>(number(e["id"], f, "model_number_overrides.id", 0, 253)),
-                                            static_cast<uint16_t>(number(e["model_number"], f, "model_number_overrides.model_number", 0, 65535)));
-  }
-  if (const YAML::Node o = root["initial_rad"]) {
-    for (const auto& e : o)
-      c.initial_rad.emplace_back(static_cast<uint8_t>(number(e["id"], f, "initial_rad.id", 0, 253)),
-                                 number(e["rad"], f, "initial_rad.rad", -2.7, 2.7));
-  }
+  if (root.has("model_number_overrides"))
+    for (const rt::ConfigNode& e : root.child("model_number_overrides").elements())
+      c.model_number_overrides.emplace_back(static_cast<uint8_t>(e.get_in("id", 0, 253)),
+                                            static_cast<uint16_t>(e.get_in("model_number", 0, 65535)));
+  if (root.has("initial_rad"))
+    for (const rt::ConfigNode& e : root.child("initial_rad").elements())
+      c.initial_rad.emplace_back(static_cast<uint8_t>(e.get_in("id", 0, 253)), e.get_in("rad", -2.7, 2.7));
   std::string servos_file = servos_file_override;
-  if (servos_file.empty() && root["bus_config"]) {
-    servos_file = root["bus_config"].as<std::string>();
+  if (servos_file.empty() && root.has("bus_config")) {
+    servos_file = root.get<std::string>("bus_config");
     if (!std::filesystem::path(servos_file).is_absolute() && !sim_file.empty())
       servos_file = (std::filesystem::path(sim_file).parent_path() / servos_file).string();
   }
-  if (servos_file.empty()) throw BusConfigError(f + ": key 'bus_config': missing (or pass --bus FILE)");
+  if (servos_file.empty()) root.fail("bus_config", "missing (or pass --bus FILE)");
   setup.servos_file = servos_file;
   setup.servos = load_servos(servos_file);
   return setup;

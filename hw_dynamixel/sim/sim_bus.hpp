@@ -96,7 +96,7 @@ class SimBus {
   uint64_t sync_writes_ = 0;
 };
 
-/// Reads dxl_sim.yaml; `servos_file` (hw_dynamixel.yaml) gives the chain. Throws BusConfigError.
+/// Reads dxl_sim.yaml; `servos_file` (hw_dynamixel.yaml) gives the chain. Throws rt::ConfigError.
 struct SimSetup {
   SimConfig config;
   std::vector<ServoConfig> servos;

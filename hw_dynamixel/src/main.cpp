@@ -137,15 +137,9 @@ int main(int argc, char** argv) {
   const int code = rt::run_component("hw_dynamixel", declare(), argc, argv, [&h, &log](rt::Node& node) {
     const rt::Parameters& p = node.params();
     // Config: the chain, the joint limits, the policies.
-    std::vector<hw::ServoConfig> servos;
+    const std::vector<hw::ServoConfig> servos = hw::parse_servos(p.get_section("servos"));
     std::map<std::string, hw::JointLimits> limits;
-    try {
-      const rt::ConfigNode section = p.get_section("servos");
-      servos = hw::parse_servos(section.yaml(), section.file(), section.key_path().empty() ? "servos" : section.key_path());
-      if (const std::string f = p.get_string("joint_limits_file"); !f.empty()) limits = hw::load_joint_limits(p.resolve_path(f));
-    } catch (const hw::BusConfigError& e) {
-      throw rt::ConfigError(e.what());
-    }
+    if (const std::string f = p.get_string("joint_limits_file"); !f.empty()) limits = hw::load_joint_limits(p.resolve_path(f));
     for (const hw::ServoConfig& s : servos)
       if (!limits.empty() && !limits.count(s.joint))
         throw rt::ConfigError(p.file() + ": key 'servos': joint '" + s.joint + "' is not in " + p.get_string("joint_limits_file"));

@@ -8,8 +8,8 @@ using namespace conbe::hw;
 namespace {
 std::string error_of(const std::string& yaml) {
   try {
-    (void)parse_servos(YAML::Load(yaml)["servos"], "hw.yaml");
-  } catch (const BusConfigError& e) {
+    (void)parse_servos(conbe::rt::ConfigNode::load_string(yaml, "hw.yaml").child("servos"));
+  } catch (const conbe::rt::ConfigError& e) {
     return e.what();
   }
   return "";
@@ -40,8 +40,12 @@ TEST(HwBusConfig, ErrorsNameFileLineAndKey) {
             "hw.yaml:3: key 'servos[1].id': id 1 used twice");
   EXPECT_EQ(error_of("servos:\n  - {joint: a, id: 1, model: DX-117, direction: 2}\n"),
             "hw.yaml:2: key 'servos[0].direction': expected 1 or -1, got '2'");
-  EXPECT_EQ(error_of("servos:\n  - {joint: a, id: 1, model: DX-117, colour: red}\n"),
-            "hw.yaml:2: key 'servos[0].colour': unknown key");
-  EXPECT_NE(error_of("servos:\n  - {id: 1, model: DX-117}\n").find("key 'servos[0].joint': missing"), std::string::npos);
+  EXPECT_EQ(error_of("servos:\n  - {joint: a, id: 1, model: DX-117, colour: red}\n").rfind(
+                "hw.yaml:2: key 'servos[0].colour': unknown key", 0),
+            0u);
+  EXPECT_NE(error_of("servos:\n  - {id: 1, model: DX-117}\n").find("hw.yaml:2: key 'servos[0].joint': missing"),
+            std::string::npos);
+  EXPECT_EQ(error_of("servos:\n  - {joint: a, id: 1, model: DX-117, torque_limit_ratio: 2}\n"),
+            "hw.yaml:2: key 'servos[0].torque_limit_ratio': expected a number in [0, 1], got '2'");
   EXPECT_NE(error_of("servos: []\n").find("expected a non-empty list"), std::string::npos);
 }

@@ -22,7 +22,7 @@ servos:
   - {joint: arm_joint2, id: 2, model: DX-117, direction: -1, offset_rad: 0.1}
   - {joint: head_yaw, id: 8, model: RX-64, max_rad: 1.0}
 )";
-  return parse_servos(YAML::Load(yaml)["servos"], "test.yaml");
+  return parse_servos(conbe::rt::ConfigNode::load_string(yaml, "test.yaml").child("servos"));
 }
 
 std::map<std::string, JointLimits> limits() {

@@ -1,28 +1,21 @@
 #pragma once
 // What sits on the bus (bringup/config/hw_dynamixel.yaml, key `servos`), and the joint limits
 // (bringup/config/joints.yaml, key `joints`, owned by motion). Both conbe-hw-dynamixel and
-// conbe-dxl-sim read the servo list, so it is parsed here with yaml-cpp, not through the runtime.
-//
-// Errors throw BusConfigError whose message reads like the runtime's ConfigError:
+// conbe-dxl-sim read the servo list through conbe::rt::ConfigNode (conbe_config: no DDS), so every
+// error is a ConfigError naming file, line and key:
 //   "FILE:LINE: key 'servos[2].model': expected one of DX-117, RX-64, got 'AX-12'"
 
 #include "conbe/hw_dynamixel/servo_model.hpp"
 
-#include <yaml-cpp/yaml.h>
+#include "conbe/runtime/config.hpp"
 
 #include <cstdint>
 #include <map>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace conbe::hw {
-
-class BusConfigError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 /// One servo and the joint it drives. servo angle = offset_rad + direction * joint angle.
 struct ServoConfig {
@@ -45,15 +38,13 @@ struct JointLimits {
   double home_rad = 0.0;
 };
 
-/// Parses a `servos` list. `key` is the list's key (for messages). Checks unique ids and joint names.
-[[nodiscard]] std::vector<ServoConfig> parse_servos(const YAML::Node& list, const std::string& file,
-                                                    const std::string& key = "servos");
+/// Parses a `servos` list. Checks unique ids and joint names. Throws rt::ConfigError.
+[[nodiscard]] std::vector<ServoConfig> parse_servos(const rt::ConfigNode& list);
 /// Loads `file` and parses its `servos` list.
 [[nodiscard]] std::vector<ServoConfig> load_servos(const std::string& file);
 
 /// Parses a joints.yaml `joints` list into name -> limits.
-[[nodiscard]] std::map<std::string, JointLimits> parse_joint_limits(const YAML::Node& list, const std::string& file,
-                                                                   const std::string& key = "joints");
+[[nodiscard]] std::map<std::string, JointLimits> parse_joint_limits(const rt::ConfigNode& list);
 [[nodiscard]] std::map<std::string, JointLimits> load_joint_limits(const std::string& file);
 
 }  // namespace conbe::hw
