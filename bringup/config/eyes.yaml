@@ -24,3 +24,7 @@ blink_duration_s: 0.15
 gaze_timeout_s: 0.5
 # fraction of the way to the object's direction the gaze moves per head frame, (0, 1]
 gaze_smoothing: 0.5
+
+# folder for a PNG of the eyes each time the expressed emotion changes (eyes_<seq>_<Emotion>.png);
+# empty: none. The demo sets it to its output folder.
+snapshot_dir: ""

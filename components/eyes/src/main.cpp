@@ -3,6 +3,8 @@
 //   out: eyes/image (sensor_msgs/Image, bgr8, both eyes side by side as a viewer sees them; Qos::Sensor)
 //   and, with display: true, one window per LCD (windows: [{name, eye: left|right|pair, x_px, y_px,
 //   fullscreen}]), refreshed at refresh_hz. Before any input: neutral, straight ahead.
+//   With snapshot_dir set, the eyes are also saved as PNG each time the expressed emotion changes
+//   (<dir>/eyes_<frame seq>_<Emotion>.png), so a run leaves pictures of every emotion it showed.
 // The image is rendered and published on every input; the eyes' time (blinks) comes from stamps.
 #include "conbe/eyes/eye_renderer.hpp"
 #include "conbe/eyes/eyes_state.hpp"
@@ -11,9 +13,12 @@
 #include "conbe/runtime/time.hpp"
 
 #include <opencv2/highgui.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include <chrono>
 #include <cstdlib>
+#include <filesystem>
+#include <optional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -66,6 +71,18 @@ struct EyesProcess {
   cv::Mat right;
   builtin_interfaces::msg::Time stamp;
   uint64_t published = 0;
+  std::string snapshot_dir;
+  std::optional<unsigned> last_expressed;
+
+  void snapshot_if_changed(const EmotionState& m) {
+    if (snapshot_dir.empty() || last_expressed == m.expressed()) return;
+    last_expressed = m.expressed();
+    const std::string name = m.expressed() < conbe::cognition::kEmotionCount
+                                 ? std::string(conbe::cognition::kEmotionNames[m.expressed()])
+                                 : "unknown";
+    const std::string file = snapshot_dir + "/eyes_" + std::to_string(m.frame().seq()) + "_" + name + ".png";
+    if (!cv::imwrite(file, pair)) throw std::runtime_error("cannot write " + file);
+  }
 
   void render_and_publish(const builtin_interfaces::msg::Time& t) {
     stamp = t;
@@ -107,6 +124,7 @@ int main(int argc, char** argv) {
   params.number("blink_duration_s", 0.15, 0.0, 5.0, "s", "how long a blink takes");
   params.number("gaze_timeout_s", 0.5, 0.0, 60.0, "s", "the gaze returns to the centre after the object is gone this long");
   params.number("gaze_smoothing", 0.5, 0.01, 1.0, "", "fraction of the way to the object's direction per head frame");
+  params.text("snapshot_dir", std::string(""), "save the eyes as PNG here whenever the expressed emotion changes; empty: never");
   return conbe::rt::run_component("eyes", params, argc, argv, [](conbe::rt::Node& node) {
     const auto& pr = node.params();
     ce::EyesConfig cfg{pr.get_double("blink_period_s"), pr.get_double("blink_duration_s"),
@@ -115,7 +133,9 @@ int main(int argc, char** argv) {
         ce::EyesState(cfg),
         ce::EyeRenderer(static_cast<int>(pr.get_int("eye_width_px")), static_cast<int>(pr.get_int("eye_height_px"))),
         node.publisher<sensor_msgs::msg::Image>("eyes/image", conbe::rt::Qos::Sensor),
-        read_windows(pr.get_section("windows")), pr.get_bool("display"), {}, {}, {}, {}, 0});
+        read_windows(pr.get_section("windows")), pr.get_bool("display"), {}, {}, {}, {}, 0,
+        pr.resolve_path(pr.get_string("snapshot_dir")), std::nullopt});
+    if (!p->snapshot_dir.empty()) std::filesystem::create_directories(p->snapshot_dir);
     if (p->display) {
       const char* x = std::getenv("DISPLAY");
       const char* wayland = std::getenv("WAYLAND_DISPLAY");
@@ -145,6 +165,7 @@ int main(int argc, char** argv) {
                          : std::nullopt;
       p->state.on_emotion(e, conbe::rt::to_seconds(m.frame().header().stamp()));
       p->render_and_publish(m.frame().header().stamp());
+      p->snapshot_if_changed(m);
     });
     node.subscribe<BehaviorState>("behavior", conbe::rt::Qos::State, [p](const BehaviorState& m) {
       p->state.on_target(target_of(m.selected()), conbe::rt::to_seconds(m.frame().header().stamp()));
