@@ -20,7 +20,7 @@ uint8_t SimServo::standing_errors() const {
     e |= static_cast<uint8_t>(ErrorBit::InputVoltage);
   if (temperature_c_ > table_[reg::kTemperatureLimit.address]) e |= static_cast<uint8_t>(ErrorBit::Overheating);
   const double max_torque = read_register(table_, reg::kMaxTorque) / 1023.0;
-  if (std::fabs(load_ratio_) > 0.98 * std::max(max_torque, 1e-3)) e |= static_cast<uint8_t>(ErrorBit::Overload);
+  if (std::fabs(load_ratio_) > physics_.overload_ratio * std::max(max_torque, 1e-3)) e |= static_cast<uint8_t>(ErrorBit::Overload);
   return e;
 }
 
@@ -106,7 +106,7 @@ void SimServo::step(double dt_s) {
     position_ticks_ += v * dt_s;
     if ((goal - position_ticks_) * v < 0) position_ticks_ = goal;  // no overshoot
     const double no_load = model_.no_load_speed_rad_s / model_.rad_per_tick();
-    const double effort = physics_.holding_load_ratio + 0.6 * std::fabs(v) / no_load;
+    const double effort = physics_.holding_load_ratio + physics_.speed_load_ratio * std::fabs(v) / no_load;
     load_ratio_ = std::copysign(std::min(effort, torque_limit), v == 0 ? 1.0 : v);
   } else {
     load_ratio_ = 0.0;

@@ -16,7 +16,9 @@ struct Physics {
   double ambient_c = 30.0;
   double heat_c_per_load = 40.0;        // steady-state rise at full load
   double thermal_time_constant_s = 60.0;
-  double holding_load_ratio = 0.05;     // load while holding (gravity, friction)
+  double holding_load_ratio = 0.05;     // load while holding (gravity, friction), fraction of max torque
+  double speed_load_ratio = 0.6;        // extra load at the no-load speed (the motor's back-EMF share)
+  double overload_ratio = 0.98;         // |load| above this fraction of max torque sets the overload bit
   double supply_v = 14.8;               // thesis: recommended 14.8 V (Table 3.1)
 };
 

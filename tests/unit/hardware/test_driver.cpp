@@ -246,15 +246,17 @@ TEST(HwDriver, OverheatingTurnsThatServoOffAndKeepsItOff) {
 TEST(HwDriver, AVanishedServoIsHeldAndProbedWhileTheRestGoOn) {
   sim::SimConfig c;
   c.faults.vanish_id = 8;
-  c.faults.vanish_at_s = 0.3;
-  c.faults.vanish_for_s = 0.5;
+  c.faults.vanish_at_s = 1.0;  // after the simulator's start (= the rig's construction)
+  c.faults.vanish_for_s = 1.0;
   DriverOptions o;
   o.vanish_after_timeouts = 3;
   o.vanished_probe_period = 4;
   o.watchdog_timeout_s = 100;
+  const auto t0 = Clock::now();
   Rig rig(c, o);
   rig.start();
-  std::this_thread::sleep_for(350ms);
+  ASSERT_LT(Clock::now() - t0, 900ms) << "start-up took too long for this test's schedule";
+  std::this_thread::sleep_until(t0 + 1100ms);
   for (int i = 0; i < 3; ++i) (void)rig.driver.cycle(Clock::now());
   auto head = [&rig] { return rig.driver.readings()[2]; };
   EXPECT_FALSE(head().responding);
@@ -270,7 +272,7 @@ TEST(HwDriver, AVanishedServoIsHeldAndProbedWhileTheRestGoOn) {
   const uint32_t before = rig.bus.counters(8).requests;
   for (int i = 0; i < 8; ++i) (void)rig.driver.cycle(Clock::now());
   EXPECT_EQ(rig.bus.counters(8).requests - before, 2u);
-  std::this_thread::sleep_for(500ms);  // it comes back
+  std::this_thread::sleep_until(t0 + 2100ms);  // it comes back
   for (int i = 0; i < 5; ++i) (void)rig.driver.cycle(Clock::now());
   EXPECT_TRUE(head().responding);
   EXPECT_NE(rig.driver.take_events().back().find("answers again"), std::string::npos);
