@@ -26,8 +26,9 @@ fs::path cache_dir() { return fs::path(CONBE_BUILD_DIR) / "replay-expression"; }
 fs::file_time_type newest_input() {
   fs::file_time_type newest{};
   for (const auto& exe : kChain) newest = std::max(newest, fs::last_write_time(testing::bin(exe)));
-  for (const auto& entry : fs::directory_iterator(fs::path(CONBE_SOURCE_DIR) / "bringup" / "config")) {
-    newest = std::max(newest, fs::last_write_time(entry.path()));
+  for (const char* config : {"replay", "vision", "dopamine", "motivation", "cognition", "emotion", "behavior", "report"}) {
+    const fs::path file = fs::path(CONBE_SOURCE_DIR) / "bringup" / "config" / (std::string(config) + ".yaml");
+    if (fs::exists(file)) newest = std::max(newest, fs::last_write_time(file));
   }
   return newest;
 }
@@ -75,12 +76,18 @@ std::optional<std::vector<report::TimelineRow>> chain_timeline(int condition, co
   fs::create_directories(cache_dir());
   FileLock lock(cache_dir() / "lock");
   const auto newest = newest_input();
-  const fs::path dataset = cache_dir() / ("condition" + std::to_string(condition));
+  fs::path dataset = cache_dir() / ("condition" + std::to_string(condition));
+#ifdef CONBE_BUNDLED_DATASETS
+  // the build's bundled scenarios (target `datasets`: the same options, generated at build time)
+  const fs::path bundled = fs::path(CONBE_BUNDLED_DATASETS) / ("condition" + std::to_string(condition));
+  if (fs::exists(bundled / "manifest.yaml")) dataset = bundled;
+#endif
   // a dataset depends on the generator only
-  if (!fresh(dataset / "manifest.yaml", fs::last_write_time(testing::bin("conbe-dataset")))) {
+  if (dataset.parent_path() == cache_dir() &&
+      !fresh(dataset / "manifest.yaml", fs::last_write_time(testing::bin("conbe-dataset")))) {
     fs::remove_all(dataset);
     if (!run({testing::bin("conbe-dataset"), "--out", dataset.string(), "--condition", std::to_string(condition),
-              "--seed", std::to_string(condition)},
+              "--duration", "20", "--seed", std::to_string(condition)},
              std::chrono::seconds(300), error)) {
       return std::nullopt;
     }
