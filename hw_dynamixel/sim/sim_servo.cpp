@@ -127,7 +127,7 @@ void SimServo::sync_registers() {
   write_register(table_, reg::kPresentSpeed, ServoModel::encode_signed_10bit(speed_units));
   write_register(table_, reg::kPresentLoad, ServoModel::encode_signed_10bit(load_ratio_ * 1023.0));
   table_[reg::kPresentVoltage.address] =
-      static_cast<uint8_t>(std::clamp(std::lround((physics_.supply_v - 0.3 * std::fabs(load_ratio_)) * 10), 0L, 255L));
+      static_cast<uint8_t>(std::clamp(std::lround((physics_.supply_v - physics_.droop_v_per_load * std::fabs(load_ratio_)) * 10), 0L, 255L));
   table_[reg::kPresentTemperature.address] = static_cast<uint8_t>(std::clamp(std::lround(temperature_c_), 0L, 255L));
   const double goal = read_register(table_, reg::kGoalPosition);
   table_[reg::kMoving.address] = std::fabs(goal - position_ticks_) > 0.5 ? 1 : 0;

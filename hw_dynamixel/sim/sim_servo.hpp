@@ -20,6 +20,7 @@ struct Physics {
   double speed_load_ratio = 0.6;        // extra load at the no-load speed (the motor's back-EMF share)
   double overload_ratio = 0.98;         // |load| above this fraction of max torque sets the overload bit
   double supply_v = 14.8;               // thesis: recommended 14.8 V (Table 3.1)
+  double droop_v_per_load = 0.3;        // V lost at full load (supply wiring)
 };
 
 class SimServo {
