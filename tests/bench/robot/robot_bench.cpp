@@ -1,0 +1,195 @@
+// conbe-bench-robot: the whole robot on the embedded default (bringup/sim.yaml), measured.
+//   conbe-bench-robot [DATASET]        (default: build/datasets/condition1)
+// 1. Real time, 30 fps, both cameras: frame -> goal-on-the-bus latency p50/p99 (each frame counted
+//    once, at the first SYNC_WRITE carrying a goal derived from it; the bus wire time is excluded
+//    and reported apart), CPU of all processes together, their total RSS and PSS, and the time from
+//    launch to the first frame-derived goal on the bus.
+// 2. Lockstep: frames per second of the whole chain, and the speed-up over real time.
+// 3. The anchor, in the same run: the raw Fast DDS round trip between two processes.
+// Numbers are printed, never asserted.
+#include "conbe/testing/process.hpp"
+#include "conbe/testing/temp_dir.hpp"
+
+#include <dirent.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <thread>
+
+using namespace std::chrono_literals;
+using conbe::testing::bin;
+using conbe::testing::Process;
+
+namespace {
+
+int64_t wall_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+/// Every process whose parent is `parent` (the launcher's components).
+std::vector<pid_t> children_of(pid_t parent) {
+  std::vector<pid_t> out;
+  for (const auto& e : std::filesystem::directory_iterator("/proc")) {
+    const std::string name = e.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream stat(e.path() / "stat");
+    std::string line;
+    std::getline(stat, line);
+    const auto close = line.rfind(')');
+    if (close == std::string::npos) continue;
+    std::istringstream rest(line.substr(close + 2));
+    char state;
+    pid_t ppid;
+    rest >> state >> ppid;
+    if (ppid == parent) out.push_back(std::stoi(name));
+  }
+  return out;
+}
+
+/// utime + stime of a process, in clock ticks.
+long cpu_ticks(pid_t pid) {
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string line;
+  std::getline(stat, line);
+  const auto close = line.rfind(')');
+  if (close == std::string::npos) return 0;
+  std::istringstream rest(line.substr(close + 2));
+  std::string field;
+  long utime = 0, stime = 0;
+  for (int i = 3; i <= 15 && rest >> field; ++i) {
+    if (i == 14) utime = std::stol(field);
+    if (i == 15) stime = std::stol(field);
+  }
+  return utime + stime;
+}
+
+long memory_kb(pid_t pid, const std::string& field) {
+  std::ifstream rollup("/proc/" + std::to_string(pid) + "/smaps_rollup");
+  for (std::string line; std::getline(rollup, line);)
+    if (line.rfind(field + ":", 0) == 0) return std::atol(line.c_str() + field.size() + 1);
+  return 0;
+}
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<size_t>(q * static_cast<double>(v.size())))];
+}
+
+struct Latency {
+  std::vector<double> per_frame_ms;
+  int64_t first_write_ns = 0;
+};
+
+/// The latency log of conbe-hw-dynamixel: one row per (goal write, target) with the frame's
+/// publication time; a frame counts once, at its first write.
+Latency read_latency(const std::string& csv) {
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);  // header
+  std::map<int64_t, int64_t> first_write;  // source_publish_time_ns -> first write_time_ns
+  while (std::getline(in, line)) {
+    std::istringstream row(line);
+    std::string seq, published, written;
+    std::getline(row, seq, ',');
+    std::getline(row, published, ',');
+    std::getline(row, written, ',');
+    if (published.empty() || written.empty()) continue;
+    const int64_t p = std::stoll(published), w = std::stoll(written);
+    auto [it, inserted] = first_write.emplace(p, w);
+    if (!inserted) it->second = std::min(it->second, w);
+  }
+  Latency out;
+  for (const auto& [p, w] : first_write) {
+    out.per_frame_ms.push_back(static_cast<double>(w - p) * 1e-6);
+    out.first_write_ns = out.first_write_ns == 0 ? w : std::min(out.first_write_ns, w);
+  }
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string dataset = argc > 1 ? argv[1] : std::string(CONBE_BUILD_DIR) + "/datasets/condition1";
+  const std::string launch_file = std::string(CONBE_SOURCE_DIR) + "/bringup/sim.yaml";
+  conbe::testing::TempDir dir;
+  setenv("ROS_DOMAIN_ID", std::to_string(conbe::testing::unique_domain_id()).c_str(), 1);
+
+  // 1. Real time.
+  const int64_t launch_ns = wall_ns();
+  Process live({bin("conbe-launch"), launch_file, "--run-dir", dir.file("live"), "dataset:=" + dataset,
+                "hw_dynamixel.latency_log:=" + dir.file("latency.csv")});
+  // Measure over the middle of the run: from 5 s after launch for 10 s.
+  std::this_thread::sleep_for(5s);
+  const auto components = children_of(live.pid());
+  std::map<pid_t, long> ticks0;
+  for (pid_t p : components) ticks0[p] = cpu_ticks(p);
+  const auto t0 = std::chrono::steady_clock::now();
+  std::this_thread::sleep_for(10s);
+  long ticks = 0, rss_kb = 0, pss_kb = 0;
+  for (pid_t p : components) {
+    ticks += cpu_ticks(p) - ticks0[p];
+    rss_kb += memory_kb(p, "Rss");
+    pss_kb += memory_kb(p, "Pss");
+  }
+  const double measured_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double cpu_percent = 100.0 * static_cast<double>(ticks) / static_cast<double>(sysconf(_SC_CLK_TCK)) / measured_s;
+  const auto live_code = live.wait(120s);
+  const Latency lat = read_latency(dir.file("latency.csv"));
+
+  // 2. Lockstep, as fast as the chain goes.
+  const auto lock_start = std::chrono::steady_clock::now();
+  Process lockstep({bin("conbe-launch"), launch_file, "--run-dir", dir.file("lockstep"), "dataset:=" + dataset,
+                    "replay.mode:=lockstep", "replay.terminal_topics:=[behavior]",
+                    "hw_dynamixel.latency_log:=" + dir.file("lockstep.csv")});
+  const auto lock_code = lockstep.wait(300s);
+  const std::string out = lockstep.output();
+  const auto done = out.find("done: ");
+  const long frames = done == std::string::npos ? 0 : std::atol(out.c_str() + done + 6);
+  const double lock_total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - lock_start).count();
+  // The chain's own time: from the first to the last frame-derived goal on the bus.
+  const Latency lock_lat = read_latency(dir.file("lockstep.csv"));
+  int64_t last_write_ns = 0;
+  {
+    std::ifstream in(dir.file("lockstep.csv"));
+    std::string line;
+    std::getline(in, line);
+    while (std::getline(in, line)) last_write_ns = std::max<int64_t>(last_write_ns, std::stoll(line.substr(line.rfind(',') + 1)));
+  }
+  const double chain_s = static_cast<double>(last_write_ns - lock_lat.first_write_ns) * 1e-9;
+
+  // 3. The anchor.
+  Process anchor({bin("conbe-bench-pingpong"), "3000"});
+  anchor.wait(300s);
+
+  // SYNC_WRITE of the goal block (position, speed, torque limit: 6 bytes) to 9 servos at 1 Mbps,
+  // 10 bit times per byte: the wire time the latency above leaves out.
+  const double sync_write_bytes = 8 + 9 * 7;
+  const double wire_ms = sync_write_bytes * 10.0 / 1e6 * 1e3;
+
+  std::printf("whole robot, bringup/sim.yaml, dataset %s\n", dataset.c_str());
+  std::printf("real time (30 fps, head + hand cameras), launch exit %d:\n", live_code.value_or(-1));
+  std::printf("  frame -> goal on the bus   p50 %.2f ms   p99 %.2f ms   (%zu frames; bus wire time excluded:"
+              " SYNC_WRITE of 9 goals = %.2f ms at 1 Mbps)\n",
+              quantile(lat.per_frame_ms, 0.5), quantile(lat.per_frame_ms, 0.99), lat.per_frame_ms.size(), wire_ms);
+  std::printf("  CPU of all %zu processes together: %.1f %% of one core\n", components.size(), cpu_percent);
+  std::printf("  memory of all processes: RSS %.1f MB (PSS %.1f MB, shared library pages counted once)\n",
+              static_cast<double>(rss_kb) / 1024.0, static_cast<double>(pss_kb) / 1024.0);
+  std::printf("  launch -> first frame-derived goal on the bus: %.2f s\n",
+              lat.first_write_ns ? static_cast<double>(lat.first_write_ns - launch_ns) * 1e-9 : -1.0);
+  std::printf("lockstep (window 8, terminal topic behavior), launch exit %d:\n", lock_code.value_or(-1));
+  // The dataset runs at 30 fps per camera: frames / 2 / 30 seconds of robot time.
+  const double dataset_s = static_cast<double>(frames) / 2.0 / 30.0;
+  std::printf("  %ld frames (both cameras, %.1f s of dataset) through the chain in %.2f s: %.0f frames/s, %.1fx real time"
+              " (%.2f s with start-up and shutdown)\n",
+              frames, dataset_s, chain_s, static_cast<double>(frames) / chain_s, dataset_s / chain_s, lock_total_s);
+  std::printf("anchor (same run):\n%s", anchor.output().c_str());
+  return 0;
+}
