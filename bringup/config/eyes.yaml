@@ -13,8 +13,10 @@ windows:
   - {name: conbe_eye_right, eye: right, x_px: 0, y_px: 0, fullscreen: false}
   - {name: conbe_eye_left, eye: left, x_px: 260, y_px: 0, fullscreen: false}
 
-# Hz: window refresh (display only); eyes/image is also republished at least min_publish_hz
+# Hz: window refresh (display only); eyes/image is rendered and published at most publish_hz (when
+# an input changed the eyes) and at least min_publish_hz
 refresh_hz: 30.0
+publish_hz: 15.0
 min_publish_hz: 2.0
 
 # s (stamps): a blink every blink_period_s, lasting blink_duration_s (0 period: never)

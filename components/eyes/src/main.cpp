@@ -5,7 +5,9 @@
 //   fullscreen}]), refreshed at refresh_hz. Before any input: neutral, straight ahead.
 //   With snapshot_dir set, the eyes are also saved as PNG each time the expressed emotion changes
 //   (<dir>/eyes_<frame seq>_<Emotion>.png), so a run leaves pictures of every emotion it showed.
-// The image is rendered and published on every input; the eyes' time (blinks) comes from stamps.
+// Inputs update the eyes' state (whose time, for blinks and gaze, comes from the stamps); the image
+// is rendered and published at most publish_hz (a wall-clock pace, like a display's), and at least
+// min_publish_hz. Rendering on every input would redraw ~90 times a second for nothing new on screen.
 #include "conbe/eyes/eye_renderer.hpp"
 #include "conbe/eyes/eyes_state.hpp"
 #include "conbe/runtime/config.hpp"
@@ -73,6 +75,7 @@ struct EyesProcess {
   uint64_t published = 0;
   std::string snapshot_dir;
   std::optional<unsigned> last_expressed;
+  bool dirty = true;  // an input changed the state since the last render
 
   void snapshot_if_changed(const EmotionState& m) {
     if (snapshot_dir.empty() || last_expressed == m.expressed()) return;
@@ -84,8 +87,14 @@ struct EyesProcess {
     if (!cv::imwrite(file, pair)) throw std::runtime_error("cannot write " + file);
   }
 
+  void mark(const builtin_interfaces::msg::Time& t) {
+    stamp = t;
+    dirty = true;
+  }
+
   void render_and_publish(const builtin_interfaces::msg::Time& t) {
     stamp = t;
+    dirty = false;
     const ce::EyesPose pose = state.pose();
     right = renderer.render(ce::Side::Right, pose);
     left = renderer.render(ce::Side::Left, pose);
@@ -119,6 +128,7 @@ int main(int argc, char** argv) {
   params.flag("display", false, "show the eyes in windows (the head's LCDs); false: headless, eyes/image only");
   params.section("windows", false, "windows when display is true: [{name, eye: left|right|pair, x_px, y_px, fullscreen}]");
   params.number("refresh_hz", 30.0, 1.0, 240.0, "Hz", "window refresh rate (display only)");
+  params.number("publish_hz", 15.0, 0.1, 240.0, "Hz", "eyes/image is rendered and published at most this often");
   params.number("min_publish_hz", 2.0, 0.1, 240.0, "Hz", "eyes/image is republished at least this often");
   params.number("blink_period_s", 4.0, 0.0, 600.0, "s", "time between blinks (stamps); 0: never blink");
   params.number("blink_duration_s", 0.15, 0.0, 5.0, "s", "how long a blink takes");
@@ -164,22 +174,27 @@ int main(int argc, char** argv) {
                          ? std::optional<ce::Emotion>(static_cast<ce::Emotion>(m.expressed()))
                          : std::nullopt;
       p->state.on_emotion(e, conbe::rt::to_seconds(m.frame().header().stamp()));
-      p->render_and_publish(m.frame().header().stamp());
+      if (!p->snapshot_dir.empty() && p->last_expressed != m.expressed()) p->render_and_publish(m.frame().header().stamp());
+      else p->mark(m.frame().header().stamp());
       p->snapshot_if_changed(m);
     });
     node.subscribe<BehaviorState>("behavior", conbe::rt::Qos::State, [p](const BehaviorState& m) {
       p->state.on_target(target_of(m.selected()), conbe::rt::to_seconds(m.frame().header().stamp()));
-      p->render_and_publish(m.frame().header().stamp());
+      p->mark(m.frame().header().stamp());
     });
     node.subscribe<Features>("features/head", conbe::rt::Qos::Pipeline, [p, &node](const Features& f) {
       p->state.on_head_frame({blob_gaze(f.green(), f), blob_gaze(f.blue(), f), blob_gaze(f.flesh(), f)},
                              conbe::rt::to_seconds(f.frame().header().stamp()));
-      p->render_and_publish(f.frame().header().stamp());
+      p->mark(f.frame().header().stamp());
       node.set_value("published", static_cast<double>(p->published));
     });
     const auto refresh = std::chrono::nanoseconds(static_cast<int64_t>(1e9 / pr.get_double("refresh_hz")));
     if (p->display) node.every(refresh, [p] { p->show(); });
+    const auto publish = std::chrono::nanoseconds(static_cast<int64_t>(1e9 / pr.get_double("publish_hz")));
     const auto republish = std::chrono::nanoseconds(static_cast<int64_t>(1e9 / pr.get_double("min_publish_hz")));
+    node.every(publish, [p] {
+      if (p->dirty) p->render_and_publish(p->stamp);
+    });
     node.every(republish, [p] { p->render_and_publish(p->stamp); });
     node.set_status(conbe::rt::Health::Ok, p->display ? "running, windows open" : "running, headless");
   });
