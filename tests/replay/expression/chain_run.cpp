@@ -24,7 +24,7 @@ fs::path cache_dir() { return fs::path(CONBE_BUILD_DIR) / "replay-expression"; }
 
 /// Newest modification time of the chain's executables and configs.
 fs::file_time_type newest_input() {
-  fs::file_time_type newest{};
+  fs::file_time_type newest = fs::file_time_type::min();  // not {}: the file clock's epoch is in the future
   for (const auto& exe : kChain) newest = std::max(newest, fs::last_write_time(testing::bin(exe)));
   for (const char* config : {"replay", "vision", "dopamine", "motivation", "cognition", "emotion", "behavior", "report"}) {
     const fs::path file = fs::path(CONBE_SOURCE_DIR) / "bringup" / "config" / (std::string(config) + ".yaml");
