@@ -40,15 +40,23 @@ max_step_s: 0.2
 # s: a blob not seen again for this long (by stamps) counts as gone
 observation_timeout_s: 0.5
 
-# look around (green / blue): yaw = amplitude sin(2 pi t / period), pitch constant (+ emotion offset)
-look_around_amplitude_rad: 1.0
+# look around (green / blue): yaw = amplitude sin(2 pi t / period), pitch constant (+ emotion offset).
+# +-0.5 rad with the 55 deg camera covers +-0.98 rad, and is the synthetic scene's own sweep, so a
+# sighting latched during the sweep of a replay lands where the scene put the object, not at a limit.
+look_around_amplitude_rad: 0.5
 look_around_period_s: 8.0
 look_around_pitch_rad: 0.0
-# fraction of the head camera's offset to the object that one frame closes (interest, alert, avoid)
-track_gain: 0.8
-# m: approach stops the palm this far from the object; catch closes the fingers within grasp_distance_m
-approach_standoff_m: 0.08
-grasp_distance_m: 0.04
+# fraction of the head camera's offset to the object that the gaze goal takes (interest, alert, avoid).
+# The goal (head setpoint at the first frame of a sighting + this x the offset) is latched for the whole
+# sighting, so a replayed camera, which does not see the head turn, cannot drive the head to its limits.
+track_gain: 1.0
+# m: catch closes the fingers once the palm is within grasp_distance_m of the object or the hand
+# camera's feeling distance (4-8, 4-9) is at most that. (4-9) never reads below 4.4 cm at 80x60 (the
+# whole image), and a ball held in the fingers reads 10 cm (the synthetic scene's grasp distance, the
+# thesis's green ratio 0.54 of Catch): 12 cm leaves 2 cm for pixel noise. The old 4 cm could never close.
+grasp_distance_m: 0.12
+# m: approach stops the palm this far from the object, outside the grasp range (catch closes the rest)
+approach_standoff_m: 0.20
 # avoid: the pulled-back posture (rad, joints 1..6), shoulder yawed avoid_yaw_rad away from the object
 avoid_yaw_rad: 0.6
 withdrawn_rad: [0.0, -1.2, 0.0, 1.6, 0.0, 0.0]

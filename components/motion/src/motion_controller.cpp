@@ -86,35 +86,41 @@ bool MotionController::on_features(Camera camera, const CameraView& view, double
     auto& slot = slots[k];
     if (slot && slot->stamp_s > stamp_s) continue;  // an older frame never replaces a newer one
     const auto& blob = view.classes[k];
-    if (!blob) {
-      slot.reset();
-      continue;
-    }
-    Sighting s;
-    s.stamp_s = stamp_s;
+    if (!blob) continue;  // not in this frame: the sighting ages out after observation_timeout_s
+    std::optional<Eigen::Vector3d> position_base_m;
+    std::optional<GazeOffset> head_goal_rad;
+    double range_m = std::numeric_limits<double>::infinity();
     if (camera == Camera::Hand) {
       if (auto p = blob_position(config_.hand_camera, *blob, config_.min_range_m, config_.max_range_m)) {
         const Eigen::Vector3d base = to_base(hand_pose(arm_now, config_.arm), *p);
         if (base.allFinite()) {
-          s.position_base_m = base;
-          s.range_m = p->norm();
+          position_base_m = base;
+          range_m = p->norm();
         }
       }
     } else {
       if (auto p = blob_position(config_.head_camera, *blob, config_.min_range_m, config_.max_range_m)) {
         const Eigen::Vector3d base = to_base(config_.head.camera_pose(head_now[0], head_now[1]), *p);
-        if (base.allFinite()) s.position_base_m = base;
+        if (base.allFinite()) position_base_m = base;
       }
       if (auto g = gaze_offset(config_.head_camera, *blob)) {
         GazeOffset goal{head_now[0] + config_.track_gain * g->yaw_rad, head_now[1] + config_.track_gain * g->pitch_rad};
-        if (std::isfinite(goal.yaw_rad) && std::isfinite(goal.pitch_rad)) s.head_goal_rad = goal;
+        if (std::isfinite(goal.yaw_rad) && std::isfinite(goal.pitch_rad)) head_goal_rad = goal;
       }
     }
-    if (s.position_base_m || s.head_goal_rad) {
-      slot = s;
-    } else {
-      slot.reset();
+    if (!position_base_m && !head_goal_rad) continue;  // nothing usable in this frame
+    const bool continuing = slot && stamp_s - slot->stamp_s <= config_.observation_timeout_s;
+    if (!continuing) {
+      slot = Sighting{};
+      slot->since_s = stamp_s;
     }
+    // Latch: the first usable frame of a sighting fixes where the object is; later frames of the same
+    // sighting only keep it alive and report the current range (thesis Fig. 3-13: the target is
+    // placed once through the estimated angles, then the posture steps toward it).
+    slot->stamp_s = stamp_s;
+    if (!slot->position_base_m) slot->position_base_m = position_base_m;
+    if (!slot->head_goal_rad) slot->head_goal_rad = head_goal_rad;
+    if (position_base_m) slot->range_m = range_m;
   }
   return update(stamp_s);
 }
@@ -175,9 +181,15 @@ std::optional<Eigen::Vector3d> MotionController::target_base_m() const {
 }
 
 void MotionController::head_track(ColorClass c) {
+  const auto& slot = sightings_[static_cast<std::size_t>(Camera::Head)][static_cast<std::size_t>(c)];
   if (const Sighting* s = fresh(Camera::Head, c); s && s->head_goal_rad) {
     head_goal_rad_ = {s->head_goal_rad->yaw_rad, s->head_goal_rad->pitch_rad};
-  }  // else: hold where the head was last sent
+  } else if (slot && slot->head_goal_rad) {
+    // Lost for longer than observation_timeout_s: look ahead again (the rest posture), so that the
+    // next sighting is taken from there and repeated losses at the image edge cannot ratchet the head
+    // to its limits. Within the timeout the head holds the latched goal (fresh() above).
+    head_goal_rad_ = homes(config_.head_joints);
+  }  // never seen in this primitive: hold where the head was
 }
 
 void MotionController::compute_goals() {

@@ -29,9 +29,9 @@ void declare_motion_parameters(rt::Parameters& params) {
   params.number("look_around_amplitude_rad", d.look_around_amplitude_rad, 0.0, 3.0, "rad", "head sweep amplitude (yaw)");
   params.number("look_around_period_s", d.look_around_period_s, 0.1, 600.0, "s", "head sweep period");
   params.number("look_around_pitch_rad", d.look_around_pitch_rad, -1.5, 1.5, "rad", "head pitch while looking around");
-  params.number("track_gain", d.track_gain, 0.01, 1.0, "", "fraction of the head's offset to the blob closed per frame");
+  params.number("track_gain", d.track_gain, 0.01, 1.0, "", "fraction of the head camera's offset to the blob that the gaze goal (latched per sighting) takes");
   params.number("approach_standoff_m", d.approach_standoff_m, 0.0, 1.0, "m", "approach stops the palm this far from the object");
-  params.number("grasp_distance_m", d.grasp_distance_m, 0.001, 1.0, "m", "catch closes the fingers this close");
+  params.number("grasp_distance_m", d.grasp_distance_m, 0.001, 1.0, "m", "catch closes the fingers when the palm or the hand camera's range is this close");
   params.number("avoid_yaw_rad", d.avoid_yaw_rad, -1.57, 1.57, "rad", "avoid turns the shoulder this far from the object");
   params.numbers("withdrawn_rad", std::vector<double>(d.withdrawn_rad.begin(), d.withdrawn_rad.end()), "rad",
                  "avoid's pulled-back posture, joints 1..6");

@@ -59,8 +59,9 @@ TEST_F(Controller, LookAroundSweepsTheHead) {
     min_yaw = std::min(min_yaw, ctl.head_position_rad()[0]);
     max_yaw = std::max(max_yaw, ctl.head_position_rad()[0]);
   }
-  EXPECT_GT(max_yaw, 0.7);
-  EXPECT_LT(min_yaw, -0.7);
+  const double amplitude_rad = ctl.config().look_around_amplitude_rad;
+  EXPECT_GT(max_yaw, 0.7 * amplitude_rad);
+  EXPECT_LT(min_yaw, -0.7 * amplitude_rad);
 }
 
 TEST_F(Controller, InterestTurnsTheHeadTowardTheObject) {

@@ -40,12 +40,12 @@ struct MotionConfig {
   double observation_timeout_s = 0.5; // a blob older than this (by stamps) counts as gone
 
   // primitives
-  double look_around_amplitude_rad = 1.0;  // head sweep: yaw = A sin(2 pi t / T)
+  double look_around_amplitude_rad = 0.5;  // head sweep: yaw = A sin(2 pi t / T)
   double look_around_period_s = 8.0;
   double look_around_pitch_rad = 0.0;
-  double track_gain = 0.8;                 // fraction of the head's offset to the blob closed per frame
-  double approach_standoff_m = 0.08;       // approach stops this far before the object
-  double grasp_distance_m = 0.04;          // catch closes the fingers when the palm is this close
+  double track_gain = 1.0;                 // fraction of the head camera's offset the latched gaze goal takes
+  double approach_standoff_m = 0.20;       // approach stops this far before the object (outside the grasp range)
+  double grasp_distance_m = 0.12;          // catch closes the fingers when the palm (or the hand camera's range) is this close
   double avoid_yaw_rad = 0.6;              // avoid turns the shoulder this far away from the object
   ArmAngles withdrawn_rad{0.0, -1.2, 0.0, 1.6, 0.0, 0.0};  // avoid's pulled-back posture, joints 1..6
   bool use_head_camera_for_arm = true;     // place the arm's target from the head camera when the hand camera does not see it

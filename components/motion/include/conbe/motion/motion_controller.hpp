@@ -55,10 +55,15 @@ class MotionController {
 
  private:
   struct Sighting {
-    double stamp_s = 0.0;
-    std::optional<Eigen::Vector3d> position_base_m;  // placed through the camera model, if it has a distance
-    std::optional<GazeOffset> head_goal_rad;         // head cam only: absolute yaw/pitch that centres it
-    double range_m = std::numeric_limits<double>::infinity();  // camera to object, when known
+    double stamp_s = 0.0;   // the last frame that saw the object
+    double since_s = 0.0;   // the first frame of this uninterrupted sighting (when it was latched)
+    // Latched at the first frame of the sighting (see docs/motion.md, "Where the target is"): the
+    // object in the base frame through the camera model, if it has a distance, and (head camera
+    // only) the absolute yaw/pitch that centres it. A replayed camera does not see our own motion,
+    // so re-deriving them every frame from the moved arm/head would chase the object to the limits.
+    std::optional<Eigen::Vector3d> position_base_m;
+    std::optional<GazeOffset> head_goal_rad;
+    double range_m = std::numeric_limits<double>::infinity();  // camera to object in this frame, when known
   };
 
   bool update(double stamp_s);
