@@ -1,0 +1,18 @@
+# The whole robot (bringup/sim.yaml: replay -> ... -> motion -> hw_dynamixel on conbe-dxl-sim) on the
+# bundled datasets; the assertions read the simulator's register dump only (issue 8, item 2).
+if(TARGET conbe_motion_params)
+  conbe_add_gtest(robot_replay_tests
+    SOURCES robot_replay_test.cpp
+    LIBS conbe_motion_params conbe_test_support nlohmann_json::nlohmann_json
+    LABELS replay)
+  # Building the test builds every process of sim.yaml and the datasets it runs on.
+  foreach(exe conbe-launch conbe-dxl-sim conbe-hw-dynamixel conbe-eyes conbe-motion conbe-behavior conbe-emotion
+              conbe-cognition conbe-motivation conbe-dopamine conbe-replay)
+    if(TARGET ${exe})
+      add_dependencies(robot_replay_tests ${exe})
+    endif()
+  endforeach()
+  if(TARGET datasets)
+    add_dependencies(robot_replay_tests datasets)
+  endif()
+endif()

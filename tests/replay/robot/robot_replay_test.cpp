@@ -1,0 +1,202 @@
+// The whole robot on the bundled datasets (issue 8, item 2): build/bin/conbe-launch bringup/sim.yaml
+// runs replay -> dopamine -> motivation -> cognition -> emotion -> behavior -> motion -> hw_dynamixel
+// on conbe-dxl-sim, in real time. Everything asserted here comes from the simulator's register dump
+// (dxl_registers.json in the run dir, rewritten every 0.1 s and at exit), never from our topics:
+//   condition 1: the fingers end closed and the palm (forward kinematics, eq. 3-7, of the servos'
+//                present angles) ends closer to the green ball than the home posture holds it;
+//   condition 2: at some point the arm is withdrawn (palm farther from the blue object than at home,
+//                and pulled back), and the fingers never close.
+// Where the object is comes from the dataset's ground truth (truth.csv): its first hand-camera
+// sighting (centroid at 80x60 and true distance) placed through the hand camera at the home posture,
+// which the robot holds while it looks around. Nothing depends on timing (CPU load only delays it).
+#include "conbe/motion/kinematics.hpp"
+#include "conbe/motion/pinhole.hpp"
+#include "conbe/runtime/config.hpp"
+#include "conbe/testing/process.hpp"
+#include "conbe/testing/temp_dir.hpp"
+#include "motion_params.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <thread>
+
+namespace cm = conbe::motion;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kSource = CONBE_SOURCE_DIR;
+const std::string kBuild = CONBE_BUILD_DIR;
+
+struct Snapshot {
+  double time_s = 0.0;
+  std::map<std::string, double> present_rad;  // joint name -> present position, rad
+};
+
+std::optional<Snapshot> read_dump(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) return std::nullopt;
+  try {
+    const auto j = nlohmann::json::parse(in);
+    Snapshot s;
+    s.time_s = j.at("time_s").get<double>();
+    for (const auto& servo : j.at("servos")) {
+      s.present_rad[servo.at("joint").get<std::string>()] = servo.at("present_joint_rad").get<double>();
+    }
+    return s;
+  } catch (const std::exception&) {
+    return std::nullopt;  // being replaced (the simulator writes it atomically, but be safe)
+  }
+}
+
+struct RobotRun {
+  std::optional<int> exit_code;
+  std::string output;
+  std::vector<Snapshot> history;  // every dump seen while it ran, then the one written at exit
+};
+
+RobotRun run_robot(int condition) {
+  const conbe::testing::TempDir dir;
+  const fs::path run_dir = dir.file("run");
+  const fs::path dump = run_dir / "dxl_registers.json";
+  conbe::testing::Process launch({conbe::testing::bin("conbe-launch"), kSource + "/bringup/sim.yaml", "--run-dir",
+                                  run_dir.string(),
+                                  "dataset:=" + kBuild + "/datasets/condition" + std::to_string(condition)});
+  RobotRun run;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (launch.running() && std::chrono::steady_clock::now() < deadline) {
+    if (auto s = read_dump(dump); s && (run.history.empty() || s->time_s != run.history.back().time_s)) {
+      run.history.push_back(*s);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  run.exit_code = launch.running() ? std::optional<int>(launch.stop()) : launch.wait(std::chrono::seconds(10));
+  if (auto s = read_dump(dump)) run.history.push_back(*s);  // the dump at exit
+  run.output = launch.output();
+  return run;
+}
+
+cm::MotionConfig shipped_motion_config() {
+  conbe::rt::Parameters params;
+  cm::declare_motion_parameters(params);
+  params.load(kSource + "/bringup/config/motion.yaml", {});
+  return cm::motion_config(params);
+}
+
+cm::ArmAngles home_angles(const cm::MotionConfig& c) {
+  cm::ArmAngles a;
+  for (std::size_t i = 0; i < 6; ++i) a[i] = c.arm_joints[i].home_rad;
+  return a;
+}
+
+cm::ArmAngles arm_angles(const Snapshot& s) {
+  cm::ArmAngles a;
+  for (std::size_t i = 0; i < 6; ++i) a[i] = s.present_rad.at("arm_joint" + std::to_string(i + 1));
+  return a;
+}
+
+// The object (green or blue) in the arm's base frame: its first hand-camera row in truth.csv, seen
+// through the hand camera at the home posture.
+Eigen::Vector3d object_from_truth(int condition, const std::string& colour, const cm::MotionConfig& c) {
+  std::ifstream in(kBuild + "/datasets/condition" + std::to_string(condition) + "/truth.csv");
+  EXPECT_TRUE(in) << "no truth.csv: build the `datasets` target";
+  std::string line;
+  std::getline(in, line);
+  std::map<std::string, std::size_t> column;
+  {
+    std::stringstream header(line);
+    std::string name;
+    for (std::size_t i = 0; std::getline(header, name, ','); ++i) column[name] = i;
+  }
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+    if (cells.at(column.at("camera")) != "hand") continue;
+    const double distance_cm = std::stod(cells.at(column.at(colour + "_distance_cm")));
+    if (distance_cm <= 0.0) continue;
+    const cm::BlobObservation blob{std::stod(cells.at(column.at(colour + "_cx_px"))),
+                                   std::stod(cells.at(column.at(colour + "_cy_px"))), distance_cm, 80.0, 60.0};
+    const auto in_camera = cm::blob_position(c.hand_camera, blob, 0.0, 10.0);
+    EXPECT_TRUE(in_camera);
+    if (!in_camera) break;
+    return cm::to_base(cm::hand_pose(home_angles(c), c.arm), *in_camera);
+  }
+  ADD_FAILURE() << "condition " << condition << ": no " << colour << " object in the hand camera's truth";
+  return Eigen::Vector3d::Zero();
+}
+
+std::string describe(const Snapshot& s) {
+  std::ostringstream out;
+  out << "t=" << s.time_s << " s:";
+  for (const auto& [joint, rad] : s.present_rad) out << " " << joint << "=" << rad;
+  return out.str();
+}
+
+}  // namespace
+
+TEST(RobotReplay, ConditionOneTheHandApproachesTheGreenBallAndTheFingersClose) {
+  const cm::MotionConfig c = shipped_motion_config();
+  const Eigen::Vector3d ball = object_from_truth(1, "green", c);
+  const RobotRun run = run_robot(1);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  ASSERT_FALSE(run.history.empty()) << "no register dump\n" << run.output;
+  const Snapshot& end = run.history.back();
+  SCOPED_TRACE(describe(end));
+
+  const double home_m = (cm::hand_position(home_angles(c), c.arm) - ball).norm();
+  const double end_m = (cm::hand_position(arm_angles(end), c.arm) - ball).norm();
+  std::cout << "condition 1 end " << describe(end) << "\n  palm to ball: home " << home_m << " m, end " << end_m
+            << " m\n";
+  EXPECT_LT(end_m, home_m - 0.05) << "palm to ball: home " << home_m << " m, end " << end_m << " m";
+  const cm::JointLimit& fingers = c.arm_joints[6];
+  EXPECT_GT(end.present_rad.at("arm_joint7"), fingers.min_rad + 0.8 * (fingers.max_rad - fingers.min_rad))
+      << "fingers not closed";
+  // The gaze converges on the ball instead of running to a limit.
+  const cm::JointLimit& yaw = c.head_joints[0];
+  EXPECT_LT(end.present_rad.at("head_yaw"), yaw.max_rad - 0.05);
+  EXPECT_GT(end.present_rad.at("head_yaw"), yaw.min_rad + 0.05);
+}
+
+TEST(RobotReplay, ConditionTwoTheHandWithdrawsFromTheBlueObjectWithItsFingersOpen) {
+  const cm::MotionConfig c = shipped_motion_config();
+  const Eigen::Vector3d blue = object_from_truth(2, "blue", c);
+  const RobotRun run = run_robot(2);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  ASSERT_GT(run.history.size(), 10u) << "too few register dumps\n" << run.output;
+
+  const Eigen::Vector3d home_palm = cm::hand_position(home_angles(c), c.arm);
+  const double home_m = (home_palm - blue).norm();
+  const cm::JointLimit& fingers = c.arm_joints[6];
+  const double open_rad = fingers.min_rad + 0.1 * (fingers.max_rad - fingers.min_rad);
+  double farthest_m = 0.0;
+  double max_fingers_rad = fingers.min_rad;
+  std::optional<Snapshot> withdrawn;
+  for (const Snapshot& s : run.history) {
+    const Eigen::Vector3d palm = cm::hand_position(arm_angles(s), c.arm);
+    const double d = (palm - blue).norm();
+    farthest_m = std::max(farthest_m, d);
+    max_fingers_rad = std::max(max_fingers_rad, s.present_rad.at("arm_joint7"));
+    // withdrawn: farther from the object than at home, and pulled back toward the body
+    if (!withdrawn && d > home_m + 0.05 && palm.x() < home_palm.x() - 0.02) withdrawn = s;
+  }
+  std::cout << "condition 2 end " << describe(run.history.back()) << "\n  palm to object: home " << home_m
+            << " m, farthest " << farthest_m << " m\n";
+  if (withdrawn) std::cout << "  first withdrawn " << describe(*withdrawn) << "\n";
+  EXPECT_TRUE(withdrawn) << "the palm never withdrew: home " << home_m << " m from the object, at most "
+                         << farthest_m << " m";
+  if (withdrawn) {
+    SCOPED_TRACE(describe(*withdrawn));
+    EXPECT_LT(withdrawn->present_rad.at("arm_joint7"), open_rad);
+  }
+  EXPECT_LT(max_fingers_rad, open_rad) << "the fingers closed on the disliked object";
+  EXPECT_LT(run.history.back().present_rad.at("arm_joint7"), open_rad);
+}
