@@ -114,9 +114,9 @@ bool MotionController::on_features(Camera camera, const CameraView& view, double
       slot = Sighting{};
       slot->since_s = stamp_s;
     }
-    // Latch: the first usable frame of a sighting fixes where the object is; later frames of the same
-    // sighting only keep it alive and report the current range (thesis Fig. 3-13: the target is
-    // placed once through the estimated angles, then the posture steps toward it).
+    // Latch: the first usable frame of a sighting fixes where the object is (placed through the
+    // setpoints of that frame, the "estimated angle" of Fig. 3-13); later frames of the same sighting
+    // only keep it alive and report the current range, and the posture steps toward the fixed target.
     slot->stamp_s = stamp_s;
     if (!slot->position_base_m) slot->position_base_m = position_base_m;
     if (!slot->head_goal_rad) slot->head_goal_rad = head_goal_rad;

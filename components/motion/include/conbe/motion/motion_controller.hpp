@@ -9,6 +9,10 @@
 //   catch        head tracks, the palm goes to the object (Reach); fingers close when it is there
 //   alert        the arm holds where it was when the behavior began; the head watches the object
 //   avoid        the arm withdraws, shoulder turned away from the object; the head watches it
+// Where an object is (arm target, gaze goal) is latched at the first frame of each sighting (frames
+// of one class with no gap over observation_timeout_s) and kept while it lasts, so a camera that does
+// not see the robot move (a replay) cannot lead the arm or head to their limits; a head-camera object
+// lost for longer than that sends the head back to rest.
 // Before the first behavior the robot holds its home posture. An input at the stamp of the last step
 // re-plans that step (so a frame's effect is never held back); an input older than it only updates
 // what the controller knows. The setpoints are always inside the limits and finite.
