@@ -6,10 +6,7 @@
 #include "cognition_params.hpp"
 #include "conbe/cognition/classes.hpp"
 #include "conbe/cognition/som_input.hpp"
-#include "conbe/dataset/scene_renderer.hpp"
-#include "conbe/dopamine/dopamine_model.hpp"
-#include "conbe/motivation/motivation_model.hpp"
-#include "conbe/vision/feature_extractor.hpp"
+#include "conbe/testing/recognition_chain.hpp"
 
 #include <gtest/gtest.h>
 
@@ -40,33 +37,10 @@ const CognitionSettings& settings() {
 
 std::vector<Frame> run(int condition) {
   static const Cognition cognition = make_cognition(settings());
-  conbe::dataset::ScenarioOptions o;
-  o.condition = condition;
-  o.duration_s = 20.0;
-  o.width_px = 320;  // the vision resizes to 80x60 anyway
-  o.height_px = 240;
-  conbe::vision::FeatureExtractor fx;
-  conbe::dopamine::DopamineModel dopamine;
-  conbe::motivation::MotivationModel motivation;
-  const conbe::dopamine::BallShape shape;
   std::vector<Frame> out;
-  for (uint64_t seq = 0; seq < 600; ++seq) {
-    const auto frame = conbe::dataset::render_frame(o, "hand", seq);
-    const auto f = fx.process(frame.bgr);
-    conbe::dopamine::HandObservation obs;
-    obs.stamp_ns = 1'000'000'000 + static_cast<int64_t>(seq) * 1'000'000'000 / 30;
-    for (auto [cls, target] : {std::pair{ColorClass::Green, &obs.green}, std::pair{ColorClass::Blue, &obs.blue}}) {
-      const auto& c = f.of(cls);
-      target->present = c.present;
-      target->feeling_distance_cm = c.feeling_distance_cm;
-      target->moved = c.moved;
-      if (c.present) {
-        const auto& b = c.blobs.front();
-        target->ball = conbe::dopamine::is_ball(b.area_px, b.width_px, b.height_px, shape);
-      }
-    }
-    const auto d = dopamine.update(obs);
-    const auto m = motivation.update(obs.stamp_ns, d.total);
+  for (const auto& c : conbe::testing::run_recognition_chain(condition)) {
+    const auto& f = c.features;
+    const auto& m = c.motivation;
     RawInput raw;
     raw.motivation_positive = m.value_positive;
     raw.motivation = m.value;
@@ -76,7 +50,7 @@ std::vector<Frame> run(int condition) {
     raw.blue_ratio = f.of(ColorClass::Blue).ratio;
     raw.flesh_ratio = f.of(ColorClass::Flesh).ratio;
     const auto r = cognition.evaluate(som_input(raw, settings().ranges));
-    out.push_back({frame.phase,
+    out.push_back({c.phase,
                    static_cast<std::size_t>(std::max_element(r.behavioral.begin(), r.behavioral.end()) - r.behavioral.begin()),
                    static_cast<std::size_t>(std::max_element(r.affective.begin(), r.affective.end()) - r.affective.begin())});
   }

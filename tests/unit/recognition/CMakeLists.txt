@@ -4,5 +4,5 @@ conbe_add_gtest(recognition_dopamine_unit_tests
   LABELS unit)
 conbe_add_gtest(recognition_vision_unit_tests
   SOURCES vision_test.cpp vision_truth_test.cpp dataset_test.cpp recognition_chain_test.cpp
-  LIBS conbe_vision conbe_dataset conbe_dopamine conbe_motivation conbe_test_support
+  LIBS conbe_vision conbe_dataset conbe_test_recognition conbe_test_support
   LABELS unit)

@@ -2,10 +2,7 @@
 // motivation, on the thesis's two conditions (§4.4 experiments I and II): the liking object raises
 // the motivation, the disliking object lowers it and it recovers once the object is withdrawn.
 
-#include "conbe/dataset/scene_renderer.hpp"
-#include "conbe/dopamine/dopamine_model.hpp"
-#include "conbe/motivation/motivation_model.hpp"
-#include "conbe/vision/feature_extractor.hpp"
+#include "conbe/testing/recognition_chain.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,8 +11,6 @@
 
 namespace {
 
-using conbe::vision::ColorClass;
-
 struct Sample {
   std::string phase;
   double dopamine, motivation;
@@ -23,35 +18,9 @@ struct Sample {
 };
 
 std::vector<Sample> run(int condition) {
-  conbe::dataset::ScenarioOptions o;
-  o.condition = condition;
-  o.duration_s = 20.0;
-  o.width_px = 320;  // a quarter of the pixels keeps the test fast; the vision resizes to 80x60 anyway
-  o.height_px = 240;
-  conbe::vision::FeatureExtractor fx;
-  conbe::dopamine::DopamineModel dopamine;
-  conbe::motivation::MotivationModel motivation;
-  const conbe::dopamine::BallShape shape;
   std::vector<Sample> out;
-  for (uint64_t seq = 0; seq < 600; ++seq) {
-    const auto frame = conbe::dataset::render_frame(o, "hand", seq);
-    const auto f = fx.process(frame.bgr);
-    conbe::dopamine::HandObservation obs;
-    obs.stamp_ns = 1'000'000'000 + static_cast<int64_t>(seq) * 1'000'000'000 / 30;
-    for (auto [cls, target] : {std::pair{ColorClass::Green, &obs.green}, std::pair{ColorClass::Blue, &obs.blue}}) {
-      const auto& c = f.of(cls);
-      target->present = c.present;
-      target->feeling_distance_cm = c.feeling_distance_cm;
-      target->moved = c.moved;
-      if (c.present) {
-        const auto& b = c.blobs.front();
-        target->ball = conbe::dopamine::is_ball(b.area_px, b.width_px, b.height_px, shape);
-      }
-    }
-    const auto d = dopamine.update(obs);
-    const auto m = motivation.update(obs.stamp_ns, d.total);
-    out.push_back({frame.phase, d.total, m.value, d.condition});
-  }
+  for (const auto& f : conbe::testing::run_recognition_chain(condition))
+    out.push_back({f.phase, f.dopamine.total, f.motivation.value, f.dopamine.condition});
   return out;
 }
 
