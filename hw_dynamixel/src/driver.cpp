@@ -271,7 +271,14 @@ TargetResult Driver::set_targets(const TargetCommand& cmd, Clock::time_point /*n
   {
     std::lock_guard lock(mutex_);
     for (const auto& [index, g] : goals) pending_[index] = Pending{true, g};
-    pending_latency_.push_back(LatencySample{cmd.frame_seq, cmd.source_publish_time_ns, 0});
+    // A frame counts once, with the first goals derived from it: motion resends its latest targets
+    // (with their frame) at a minimum rate, and those resends are not a new frame's latency.
+    const int64_t frame_key = cmd.source_publish_time_ns;
+    if (std::find(recent_frames_.begin(), recent_frames_.end(), frame_key) == recent_frames_.end()) {
+      recent_frames_.push_back(frame_key);
+      if (recent_frames_.size() > kRecentFrames) recent_frames_.pop_front();
+      pending_latency_.push_back(LatencySample{cmd.frame_seq, cmd.source_publish_time_ns, 0});
+    }
     ++targets_accepted_;
     if (clamped) ++targets_clamped_;
   }

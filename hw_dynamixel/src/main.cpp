@@ -53,7 +53,7 @@ rt::Parameters declare() {
   p.text("shutdown_action", std::string("torque_off"), "torque_off, or park (home_rad of joints.yaml) then torque_off");
   p.number("park_timeout_s", 5.0, 0.0, 60.0, "s", "longest park before torque off");
   p.text("joint_limits_file", std::string(""), "joints.yaml (motion's limits, clamped to); relative to this file");
-  p.text("latency_log", std::string(""), "CSV of (topic, frame_seq, source_publish_time_ns, write_time_ns); empty: none");
+  p.text("latency_log", std::string(""), "CSV of (frame_seq, source_publish_time_ns, write_time_ns), one row per frame at its first goal write; empty: none");
   p.number("state_publish_rate_hz", 100.0, 1.0, 1000.0, "Hz", "joint_states rate (latest cycle's readings)");
   p.number("servo_states_rate_hz", 10.0, 0.1, 1000.0, "Hz", "servo_states rate");
   p.integer("rt_priority", 0, 0, 99, "", "SCHED_FIFO priority of the bus cycle thread (best effort); 0 = normal");

@@ -187,6 +187,28 @@ TEST(HwDriver, LatencyIsRecordedPerGoalWrite) {
   EXPECT_NEAR(rig.driver.latency().quantile_s(0.5), 0.002, 1e-12);
 }
 
+TEST(HwDriver, AFrameCountsOnceThoughItsTargetsAreResent) {
+  Rig rig;
+  rig.start();
+  std::vector<LatencySample> seen;
+  rig.driver.on_latency_sample([&seen](const LatencySample& s) { seen.push_back(s); });
+  rig.wall_ns = 5'000'000'000;
+  (void)rig.driver.set_targets(cmd({"arm_joint1"}, {0.1}, 42, 4'998'000'000), Clock::now());
+  (void)rig.driver.cycle(Clock::now());
+  // Motion resends its latest targets, with the frame they came from, at its minimum rate.
+  rig.wall_ns = 5'100'000'000;
+  (void)rig.driver.set_targets(cmd({"arm_joint1"}, {0.1}, 42, 4'998'000'000), Clock::now());
+  (void)rig.driver.cycle(Clock::now());
+  // A new frame counts again.
+  (void)rig.driver.set_targets(cmd({"arm_joint1"}, {0.2}, 43, 5'090'000'000), Clock::now());
+  (void)rig.driver.cycle(Clock::now());
+  ASSERT_EQ(seen.size(), 2u);
+  EXPECT_EQ(seen[0].frame_seq, 42u);
+  EXPECT_NEAR(seen[0].latency_s(), 0.002, 1e-12);
+  EXPECT_EQ(seen[1].frame_seq, 43u);
+  EXPECT_NEAR(seen[1].latency_s(), 0.010, 1e-12);
+}
+
 TEST(HwDriver, WatchdogTorqueOffThenBackOnTargets) {
   DriverOptions o;
   o.watchdog_action = WatchdogAction::TorqueOff;

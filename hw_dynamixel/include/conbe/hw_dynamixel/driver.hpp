@@ -26,6 +26,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <deque>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -206,6 +207,8 @@ class Driver {
   mutable std::mutex mutex_;  // guards pending_, pending_latency_, events_, target counters
   std::vector<Pending> pending_;
   std::vector<LatencySample> pending_latency_;
+  static constexpr size_t kRecentFrames = 64;
+  std::deque<int64_t> recent_frames_;  // source_publish_time_ns of the frames already counted
   std::vector<std::string> events_;
   std::vector<LatencySample> in_flight_latency_;  // cycle thread: frames whose goals go out next
   std::atomic<bool> new_targets_{false};
