@@ -1,3 +1,7 @@
+if(NOT TARGET conbe_classes)
+  message(FATAL_ERROR "conbe-monitor needs components/cognition (its header-only conbe_classes): add cognition to CONBE_ONLY")
+endif()
+
 add_library(conbe_monitor_lib STATIC src/period_stats.cpp)
 target_include_directories(conbe_monitor_lib PUBLIC include)
 
