@@ -49,8 +49,8 @@ rt::Parameters declare() {
   p.integer("vanished_probe_period", 20, 1, 10000, "cycles", "how often a vanished servo is probed");
   p.integer("reads_per_cycle", 0, 0, 253, "", "READs per cycle, round-robin; 0 = every servo");
   p.number("watchdog_timeout_s", 1.0, 0.01, 3600.0, "s", "no target for a joint this long -> watchdog_action");
-  p.text("watchdog_action", std::string("hold"), "hold (stop where it is) or torque_off");
-  p.text("shutdown_action", std::string("torque_off"), "torque_off, or park (home_rad of joints.yaml) then torque_off");
+  p.choice("watchdog_action", "hold", {"hold", "torque_off"}, "hold (stop where it is) or torque_off");
+  p.choice("shutdown_action", "torque_off", {"torque_off", "park"}, "torque_off, or park (home_rad of joints.yaml) then torque_off");
   p.number("park_timeout_s", 5.0, 0.0, 60.0, "s", "longest park before torque off");
   p.text("joint_limits_file", std::string(""), "joints.yaml (motion's limits, clamped to); relative to this file");
   p.text("latency_log", std::string(""), "CSV of (frame_seq, source_publish_time_ns, write_time_ns), one row per frame at its first goal write; empty: none");

@@ -7,11 +7,11 @@
 namespace conbe::behavior {
 
 void declare_behavior_parameters(rt::Parameters& params) {
-  params.text("mode", "markov", "markov: Behavior_{k+1} = C Emotion_{k+1} (4-32); direct: b / sum(b), without Markov model (§4.5.2)");
-  params.text("selection", "argmax", "selected behavior: argmax of Behavior_{k+1}, or a seeded sample of it");
+  params.choice("mode", "markov", {"markov", "direct"}, "markov: Behavior_{k+1} = C Emotion_{k+1} (4-32); direct: b / sum(b), without Markov model (§4.5.2)");
+  params.choice("selection", "argmax", {"argmax", "sample"}, "selected behavior: argmax of Behavior_{k+1}, or a seeded sample of it");
   params.integer("seed", 2, 0, 9.007199254740992e15, "", "seed of the sampler (selection: sample)");
   params.number("factor_gain", 1.0, 0.0, 10.0, "", "gain of (b_X - e_j) in (4-34); 1 in the thesis");
-  params.text("factor_scaling", "none", "none: factors as given; minmax: b and e each stretched to [0, 1] per frame");
+  params.choice("factor_scaling", "none", {"none", "minmax"}, "none: factors as given; minmax: b and e each stretched to [0, 1] per frame");
   params.integer("join_capacity", 64, 1, 100000, "frames", "samples kept per input while waiting for the partner of the join");
   params.section("q_prime", true, "q'1..q'54: initial C of (4-33), q_prime.<emotion>.<behavior>; each <emotion> sums to 1");
 }

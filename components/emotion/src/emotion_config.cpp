@@ -7,11 +7,11 @@
 namespace conbe::emotion {
 
 void declare_emotion_parameters(rt::Parameters& params) {
-  params.text("mode", "markov", "markov: Emotion_{k+1} = A Emotion_k (4-29); direct: e / sum(e), without Markov model (§4.5)");
-  params.text("selection", "argmax", "expressed emotion: argmax of Emotion_{k+1}, or a seeded sample of it");
+  params.choice("mode", "markov", {"markov", "direct"}, "markov: Emotion_{k+1} = A Emotion_k (4-29); direct: e / sum(e), without Markov model (§4.5)");
+  params.choice("selection", "argmax", {"argmax", "sample"}, "expressed emotion: argmax of Emotion_{k+1}, or a seeded sample of it");
   params.integer("seed", 1, 0, 9.007199254740992e15, "", "seed of the sampler (selection: sample)");
   params.number("factor_gain", 1.0, 0.0, 10.0, "", "gain of (e_A - e_B) in (4-31); 1 in the thesis");
-  params.text("factor_scaling", "none", "none: affective factors as given; minmax: stretched to [0, 1] per frame");
+  params.choice("factor_scaling", "none", {"none", "minmax"}, "none: affective factors as given; minmax: stretched to [0, 1] per frame");
   params.text("initial_emotion", "neutral", "Emotion_0 (probability 1): neutral, hope, happiness, sadness, fear, disgust");
   params.section("q", true, "q1..q36: initial A of (4-30), q.<from>.<to> = P(from -> to); each <from> sums to 1");
 }

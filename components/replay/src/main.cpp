@@ -143,7 +143,7 @@ void subscribe_terminal(conbe::rt::Node& node, const std::string& topic, const s
 int main(int argc, char** argv) {
   conbe::rt::Parameters params;
   params.text("dataset", std::nullopt, "dataset folder or its manifest.yaml (docs/dataset.md)")
-      .text("mode", std::string("realtime"), "realtime | scaled | lockstep")
+      .choice("mode", "realtime", {"realtime", "scaled", "lockstep"}, "realtime | scaled | lockstep")
       .number("speed", 10.0, 0.01, 1000.0, "x", "scaled mode: dataset seconds per wall second")
       .flag("loop", false, "start again at the end (stamps and seqs keep increasing)")
       .texts("cameras", std::vector<std::string>{}, "cameras to publish (default: all of the dataset)")

@@ -160,7 +160,7 @@ int main(int argc, char** argv) {
   conbe::rt::Parameters params;
   params.text("dataset", std::nullopt, "dataset folder or its manifest.yaml (docs/dataset.md)")
       .text("output_dir", std::string("report"), "where timeline.csv, timeline.png and logs/ go")
-      .text("mode", std::string("markov"), "markov | direct: emotion and behavior with or without the Markov models (§4.5)")
+      .choice("mode", "markov", {"markov", "direct"}, "markov | direct: emotion and behavior with or without the Markov models (§4.5)")
       .text("config_dir", std::string(CONBE_REPORT_CONFIG_DIR), "folder of the components' parameter files")
       .text("bin_dir", std::string(""), "folder of the conbe-* executables (empty: this one's)")
       .text("lockstep_camera", std::string("hand"), "the camera the chain's frames come from")

@@ -1,5 +1,6 @@
 #include "conbe/runtime/parameters.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <iomanip>
 #include <sstream>
@@ -50,48 +51,54 @@ Parameters& Parameters::declare(ParamSpec spec) {
 }
 
 Parameters& Parameters::flag(const std::string& name, bool default_value, const std::string& description) {
-  return declare({name, ParamType::Bool, ParamValue(default_value), {}, {}, "", description});
+  return declare({name, ParamType::Bool, ParamValue(default_value), {}, {}, "", description, {}});
 }
 
 Parameters& Parameters::integer(const std::string& name, std::optional<long> default_value, double min, double max,
                                 const std::string& unit, const std::string& description) {
   std::optional<ParamValue> d;
   if (default_value) d = ParamValue(*default_value);
-  return declare({name, ParamType::Int, d, min, max, unit, description});
+  return declare({name, ParamType::Int, d, min, max, unit, description, {}});
 }
 
 Parameters& Parameters::number(const std::string& name, std::optional<double> default_value, double min, double max,
                                const std::string& unit, const std::string& description) {
   std::optional<ParamValue> d;
   if (default_value) d = ParamValue(*default_value);
-  return declare({name, ParamType::Double, d, min, max, unit, description});
+  return declare({name, ParamType::Double, d, min, max, unit, description, {}});
 }
 
 Parameters& Parameters::text(const std::string& name, std::optional<std::string> default_value,
                              const std::string& description) {
   std::optional<ParamValue> d;
   if (default_value) d = ParamValue(*default_value);
-  return declare({name, ParamType::String, d, {}, {}, "", description});
+  return declare({name, ParamType::String, d, {}, {}, "", description, {}});
+}
+
+Parameters& Parameters::choice(const std::string& name, const std::string& default_value,
+                               std::vector<std::string> choices, const std::string& description) {
+  ParamSpec spec{name, ParamType::String, ParamValue(default_value), {}, {}, "", description, std::move(choices)};
+  return declare(std::move(spec));
 }
 
 Parameters& Parameters::numbers(const std::string& name, std::optional<std::vector<double>> default_value,
                                 const std::string& unit, const std::string& description) {
   std::optional<ParamValue> d;
   if (default_value) d = ParamValue(*default_value);
-  return declare({name, ParamType::DoubleList, d, {}, {}, unit, description});
+  return declare({name, ParamType::DoubleList, d, {}, {}, unit, description, {}});
 }
 
 Parameters& Parameters::texts(const std::string& name, std::optional<std::vector<std::string>> default_value,
                               const std::string& description) {
   std::optional<ParamValue> d;
   if (default_value) d = ParamValue(*default_value);
-  return declare({name, ParamType::StringList, d, {}, {}, "", description});
+  return declare({name, ParamType::StringList, d, {}, {}, "", description, {}});
 }
 
 Parameters& Parameters::section(const std::string& name, bool required, const std::string& description) {
   std::optional<ParamValue> d;
   if (!required) d = ParamValue(std::string());
-  return declare({name, ParamType::Section, d, {}, {}, "", description});
+  return declare({name, ParamType::Section, d, {}, {}, "", description, {}});
 }
 
 void Parameters::load(const std::string& file, const std::vector<std::string>& overrides) {
@@ -162,7 +169,16 @@ void Parameters::load(const std::string& file, const std::vector<std::string>& o
         values_[s.name] = v;
         break;
       }
-      case ParamType::String: values_[s.name] = node.as<std::string>(); break;
+      case ParamType::String: {
+        const std::string v = node.as<std::string>();
+        if (!s.choices.empty() && std::find(s.choices.begin(), s.choices.end(), v) == s.choices.end()) {
+          std::string list;
+          for (size_t i = 0; i < s.choices.size(); ++i) list += (i ? (i + 1 == s.choices.size() ? " or " : ", ") : "") + s.choices[i];
+          node.fail("expected " + list + ", got '" + v + "'");
+        }
+        values_[s.name] = v;
+        break;
+      }
       case ParamType::DoubleList: {
         std::vector<double> v;
         for (const auto& e : node.elements()) v.push_back(e.as<double>());
@@ -228,6 +244,10 @@ std::string Parameters::describe() const {
       out << "required";
     }
     if (s.min || s.max) out << "  in [" << s.min.value_or(-1e308) << ", " << s.max.value_or(1e308) << "]";
+    if (!s.choices.empty()) {
+      out << "  one of";
+      for (const auto& c : s.choices) out << " " << c;
+    }
     if (!s.unit.empty()) out << " " << s.unit;
     out << "\n      " << s.description << "\n";
   }

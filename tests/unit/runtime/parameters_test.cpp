@@ -19,6 +19,7 @@ Parameters declared() {
       .flag("loop", false, "loop the dataset")
       .text("dataset", std::nullopt, "dataset folder (required)")
       .numbers("gains", std::vector<double>{1, 2}, "", "gains")
+      .choice("mode", "realtime", {"realtime", "scaled", "lockstep"}, "replay mode")
       .section("joints", false, "joint list");
   return p;
 }
@@ -75,6 +76,12 @@ TEST(Parameters, OutOfRangeNamesFileLineAndKey) {
   const std::string e = load_error("dataset: x\ndepth: 100\n");
   EXPECT_THAT(e, HasSubstr("params.yaml:2: key 'depth': expected a value in [1, 64]"));
   EXPECT_THAT(e, HasSubstr("got 100"));
+}
+
+TEST(Parameters, ChoiceOutsideItsValuesNamesFileLineAndKey) {
+  const std::string e = load_error("dataset: x\nmode: fast\n");
+  EXPECT_THAT(e, HasSubstr("params.yaml:2: key 'mode': expected realtime, scaled or lockstep, got 'fast'"));
+  EXPECT_EQ(load_error("dataset: x\nmode: lockstep\n"), "no error");
 }
 
 TEST(Parameters, MissingRequiredKeyIsNamed) {

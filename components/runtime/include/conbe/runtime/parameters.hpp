@@ -25,6 +25,7 @@ struct ParamSpec {
   std::optional<double> max;
   std::string unit;                         // "rad/s", "s", "px", "" for none
   std::string description;                  // cite the thesis where it comes from
+  std::vector<std::string> choices;         // strings: the allowed values (empty: any)
 };
 
 /// The declarations of one component, then (after load) their values.
@@ -38,6 +39,9 @@ class Parameters {
   Parameters& number(const std::string& name, std::optional<double> default_value, double min, double max,
                      const std::string& unit, const std::string& description);
   Parameters& text(const std::string& name, std::optional<std::string> default_value, const std::string& description);
+  /// A string that must be one of `choices` (a mode, a policy); checked at load like a range.
+  Parameters& choice(const std::string& name, const std::string& default_value, std::vector<std::string> choices,
+                     const std::string& description);
   Parameters& numbers(const std::string& name, std::optional<std::vector<double>> default_value,
                       const std::string& unit, const std::string& description);
   Parameters& texts(const std::string& name, std::optional<std::vector<std::string>> default_value,
