@@ -42,4 +42,6 @@ components:
   - name: replay
     executable: conbe-replay
     params: config/replay.yaml
+    # Wait until the whole chain is connected before the first frame.
+    overrides: ["graph_topics:=[dopamine, motivation, factors, emotion, behavior, joint_targets/arm, joint_targets/head]"]
     on_exit: shutdown              # the end of the dataset ends the run

@@ -153,6 +153,10 @@ int main(int argc, char** argv) {
       .text("lockstep_camera", std::string("hand"), "the camera whose frames the terminal topics carry")
       .integer("window", 8, 1, 31, "frames", "lockstep: frames in flight, below the Pipeline QoS depth (32)")
       .flag("wait_for_graph", true, "wait until features and terminal topics are connected before starting")
+      .texts("graph_topics", std::vector<std::string>{},
+             "more topics to wait for (a publisher and a subscriber each): the chain between features and the terminal")
+      .number("settle_s", 1.0, 0.0, 60.0, "s",
+              "after discovery shows the graph, time for the other participants' endpoints to match each other")
       .number("wait_timeout_s", 20.0, 0.0, 600.0, "s", "how long to wait for the graph (lockstep fails after it)")
       .number("end_timeout_s", 10.0, 0.0, 600.0, "s", "how long to wait for the last frame to come out")
       .flag("progress", true, "a progress line on stderr when it is a terminal");
@@ -203,6 +207,7 @@ int main(int argc, char** argv) {
     if (r->mode == ReplayMode::Lockstep && (!r->has_terminal || !r->lockstep_index))
       throw conbe::rt::ConfigError("lockstep needs terminal_topics and a lockstep_camera that the dataset has");
 
+    for (const auto& topic : p.get_strings("graph_topics")) graph.push_back(topic);
     if (p.get_bool("wait_for_graph") && !graph.empty()) {
       const auto timeout = std::chrono::milliseconds(static_cast<int64_t>(p.get_double("wait_timeout_s") * 1000));
       node.log().info("waiting for the pipeline (", graph.size(), " topics)");
@@ -210,7 +215,9 @@ int main(int argc, char** argv) {
         if (r->mode == ReplayMode::Lockstep) throw std::runtime_error("the pipeline is not connected (wait_timeout_s passed): lockstep cannot run");
         node.log().warn("the pipeline is not connected yet; playing anyway");
       }
-      std::this_thread::sleep_for(std::chrono::milliseconds(300));  // let the remote readers match our writers too
+      // Discovery shows endpoints before the other participants have matched them to each other (and
+      // to our writers): a frame sent in that moment would be lost, and lockstep would wait for it forever.
+      std::this_thread::sleep_for(std::chrono::duration<double>(p.get_double("settle_s")));
     }
     node.log().info("playing '", manifest.name, "' (", r->player->camera_count(), " cameras) in ", p.get_string("mode"),
                     r->mode == ReplayMode::Scaled ? " x" + std::to_string(r->speed) : std::string(""));

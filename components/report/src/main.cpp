@@ -250,6 +250,7 @@ int main(int argc, char** argv) {
       }
     }
     std::vector<std::string> replay_overrides{"dataset:=" + dataset.string(), "mode:=lockstep", "terminal_topics:=[behavior]",
+                                              "graph_topics:=[dopamine, motivation, factors, emotion]",
                                               "lockstep_camera:=" + p.get_string("lockstep_camera"),
                                               "window:=" + std::to_string(p.get_int("window")), "progress:=false",
                                               "wait_timeout_s:=" + std::to_string(p.get_double("graph_timeout_s"))};
