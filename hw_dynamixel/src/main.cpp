@@ -147,13 +147,10 @@ int main(int argc, char** argv) {
     const double rd = p.get_double("return_delay_us");
     o.return_delay_s = rd < 0 ? std::nullopt : std::optional<double>(rd * 1e-6);
     o.watchdog_timeout_s = p.get_double("watchdog_timeout_s");
+    // Both actions are choices, checked at load.
     const std::string wa = p.get_string("watchdog_action");
-    if (wa != "hold" && wa != "torque_off")
-      throw rt::ConfigError(p.file() + ": key 'watchdog_action': expected hold or torque_off, got '" + wa + "'");
     o.watchdog_action = wa == "hold" ? hw::WatchdogAction::Hold : hw::WatchdogAction::TorqueOff;
     const std::string sa = p.get_string("shutdown_action");
-    if (sa != "torque_off" && sa != "park")
-      throw rt::ConfigError(p.file() + ": key 'shutdown_action': expected torque_off or park, got '" + sa + "'");
     h.shutdown_action = sa == "park" ? hw::ShutdownAction::ParkThenTorqueOff : hw::ShutdownAction::TorqueOff;
     o.vanish_after_timeouts = static_cast<int>(p.get_int("vanish_after_timeouts"));
     o.vanished_probe_period = static_cast<int>(p.get_int("vanished_probe_period"));

@@ -18,20 +18,13 @@ void declare_behavior_parameters(rt::Parameters& params) {
 
 BehaviorModelConfig behavior_model_config(const rt::Parameters& params) {
   BehaviorModelConfig config;
-  const auto where = [&](const std::string& key, const std::string& expected) {
-    const std::string file = params.file().empty() ? std::string("<defaults>") : params.file();
-    return rt::ConfigError(file + ": key '" + key + "': expected " + expected + ", got '" +
-                           params.get_string(key) + "'");
-  };
-  const auto mode = emotion::expression_mode_from_name(params.get_string("mode"));
-  if (!mode) throw where("mode", "markov or direct");
-  config.mode = *mode;
-  const auto selection = emotion::selection_mode_from_name(params.get_string("selection"));
-  if (!selection) throw where("selection", "argmax or sample");
-  config.selection = *selection;
-  const auto scaling = emotion::factor_scaling_from_name(params.get_string("factor_scaling"));
-  if (!scaling) throw where("factor_scaling", "none or minmax");
-  config.factor_scaling = *scaling;
+  // The names were checked at load (Parameters::choice): a failed conversion is a programming error.
+  const auto mode = emotion::expression_mode_from_name(params.get_string("mode")).value();
+  config.mode = mode;
+  const auto selection = emotion::selection_mode_from_name(params.get_string("selection")).value();
+  config.selection = selection;
+  const auto scaling = emotion::factor_scaling_from_name(params.get_string("factor_scaling")).value();
+  config.factor_scaling = scaling;
   config.seed = static_cast<uint64_t>(params.get_int("seed"));
   config.factor_gain = params.get_double("factor_gain");
   config.q_prime = emotion::read_named_columns<kBehaviorCount, emotion::kEmotionCount>(

@@ -12,30 +12,22 @@ void declare_emotion_parameters(rt::Parameters& params) {
   params.integer("seed", 1, 0, 9.007199254740992e15, "", "seed of the sampler (selection: sample)");
   params.number("factor_gain", 1.0, 0.0, 10.0, "", "gain of (e_A - e_B) in (4-31); 1 in the thesis");
   params.choice("factor_scaling", "none", {"none", "minmax"}, "none: affective factors as given; minmax: stretched to [0, 1] per frame");
-  params.text("initial_emotion", "neutral", "Emotion_0 (probability 1): neutral, hope, happiness, sadness, fear, disgust");
+  params.choice("initial_emotion", "neutral", {"neutral", "hope", "happiness", "sadness", "fear", "disgust"}, "Emotion_0 (probability 1): neutral, hope, happiness, sadness, fear, disgust");
   params.section("q", true, "q1..q36: initial A of (4-30), q.<from>.<to> = P(from -> to); each <from> sums to 1");
 }
 
 EmotionModelConfig emotion_model_config(const rt::Parameters& params) {
   EmotionModelConfig config;
-  const auto where = [&](const std::string& key, const std::string& expected) {
-    const std::string file = params.file().empty() ? std::string("<defaults>") : params.file();
-    return rt::ConfigError(file + ": key '" + key + "': expected " + expected + ", got '" +
-                           params.get_string(key) + "'");
-  };
-  const auto mode = expression_mode_from_name(params.get_string("mode"));
-  if (!mode) throw where("mode", "markov or direct");
-  config.mode = *mode;
-  const auto selection = selection_mode_from_name(params.get_string("selection"));
-  if (!selection) throw where("selection", "argmax or sample");
-  config.selection = *selection;
-  const auto scaling = factor_scaling_from_name(params.get_string("factor_scaling"));
-  if (!scaling) throw where("factor_scaling", "none or minmax");
-  config.factor_scaling = *scaling;
-  const auto initial = emotion_from_name(params.get_string("initial_emotion"));
-  if (!initial) throw where("initial_emotion", "one of neutral, hope, happiness, sadness, fear, disgust");
+  // The names were checked at load (Parameters::choice): a failed conversion is a programming error.
+  const auto mode = expression_mode_from_name(params.get_string("mode")).value();
+  config.mode = mode;
+  const auto selection = selection_mode_from_name(params.get_string("selection")).value();
+  config.selection = selection;
+  const auto scaling = factor_scaling_from_name(params.get_string("factor_scaling")).value();
+  config.factor_scaling = scaling;
+  const auto initial = emotion_from_name(params.get_string("initial_emotion")).value();
   config.initial.fill(0.0);
-  config.initial[index(*initial)] = 1.0;
+  config.initial[index(initial)] = 1.0;
   config.seed = static_cast<uint64_t>(params.get_int("seed"));
   config.factor_gain = params.get_double("factor_gain");
   config.q = read_named_columns<kEmotionCount, kEmotionCount>(params.get_section("q"), kEmotionNames, kEmotionNames);

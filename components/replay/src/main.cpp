@@ -164,9 +164,7 @@ int main(int argc, char** argv) {
     const auto& p = node.params();
     auto r = std::make_shared<Replay>();
     r->node = &node;
-    const auto mode = conbe::replay::parse_mode(p.get_string("mode"));
-    if (!mode) throw conbe::rt::ConfigError("parameter 'mode': expected realtime, scaled or lockstep, got '" + p.get_string("mode") + "'");
-    r->mode = *mode;
+    r->mode = conbe::replay::parse_mode(p.get_string("mode")).value();  // a choice, checked at load
     r->speed = r->mode == ReplayMode::Scaled ? p.get_double("speed") : 1.0;
     r->end_timeout_s = p.get_double("end_timeout_s");
     r->window = conbe::replay::LockstepWindow(static_cast<uint64_t>(p.get_int("window")));

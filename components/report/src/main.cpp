@@ -182,7 +182,6 @@ int main(int argc, char** argv) {
     const fs::path dataset = fs::absolute(p.resolve_path(p.get_string("dataset")));
     if (!fs::exists(dataset)) throw conbe::rt::ConfigError("parameter 'dataset': no such file or folder: " + dataset.string());
     const std::string mode = p.get_string("mode");
-    if (mode != "markov" && mode != "direct") throw conbe::rt::ConfigError("parameter 'mode': expected markov or direct, got '" + mode + "'");
     run->output_dir = fs::absolute(p.resolve_path(p.get_string("output_dir")));
     fs::create_directories(run->output_dir / "logs");
     run->title = p.get_string("title").empty() ? dataset.filename().string() + " (" + mode + ")" : p.get_string("title");
