@@ -22,6 +22,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(GTest REQUIRED)
 find_package(Threads REQUIRED)
 find_package(nlohmann_json REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 
 include(cmake/conbe.cmake)
@@ -57,3 +58,9 @@ foreach(dir hw_dynamixel bringup tests)
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# The command-line test runs every executable of build/bin.
+if(TARGET command_line_integration_tests)
+  conbe_executables(${CMAKE_SOURCE_DIR} conbe_all_executables)
+  add_dependencies(command_line_integration_tests ${conbe_all_executables})
+endif()

@@ -3,4 +3,4 @@ target_include_directories(conbe_launch PUBLIC include)
 target_link_libraries(conbe_launch PUBLIC conbe_config)
 
 add_executable(conbe-launch src/main.cpp)
-target_link_libraries(conbe-launch PRIVATE conbe_launch)
+target_link_libraries(conbe-launch PRIVATE conbe_launch conbe_cli)

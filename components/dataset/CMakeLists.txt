@@ -13,7 +13,7 @@ target_include_directories(conbe_dataset PUBLIC include)
 target_link_libraries(conbe_dataset PUBLIC conbe_vision conbe_config ${OpenCV_LIBS} yaml-cpp)
 
 add_executable(conbe-dataset src/dataset_main.cpp)
-target_link_libraries(conbe-dataset PRIVATE conbe_dataset)
+target_link_libraries(conbe-dataset PRIVATE conbe_dataset conbe_cli)
 
 # The bundled scenarios, generated at build time into build/datasets (never committed).
 set(CONBE_DATASETS_DIR ${CMAKE_BINARY_DIR}/datasets CACHE INTERNAL "bundled synthetic datasets")

@@ -1,16 +1,27 @@
-# Configuration reading and logging alone (no DDS), for pure libraries and tools that take YAML.
-add_library(conbe_config STATIC src/config.cpp src/log.cpp)
+# Configuration reading, declared parameters and logging alone (no DDS), for pure libraries and tools
+# that take YAML.
+add_library(conbe_config STATIC src/config.cpp src/log.cpp src/parameters.cpp)
 target_include_directories(conbe_config PUBLIC include)
 target_link_libraries(conbe_config PUBLIC yaml-cpp)
 
+# The command line of every executable (CLI11), with the version and commit of the build.
+add_custom_target(conbe_version_info
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DVERSION=${PROJECT_VERSION}
+          -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/version_info.cpp -P ${CMAKE_SOURCE_DIR}/cmake/version_info.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/version_info.cpp
+  COMMENT "conbe version and commit")
+add_library(conbe_cli STATIC src/command_line.cpp ${CMAKE_CURRENT_BINARY_DIR}/version_info.cpp)
+add_dependencies(conbe_cli conbe_version_info)
+target_include_directories(conbe_cli PUBLIC include)
+target_link_libraries(conbe_cli PUBLIC conbe_config CLI11::CLI11)
+
 # The component runtime: the only library of conbe that touches DDS entities.
 add_library(conbe_runtime STATIC
-  src/parameters.cpp
   src/time.cpp
   src/dds_config.cpp
   src/type_support.cpp
   src/dds_entities.cpp
   src/node.cpp)
 target_include_directories(conbe_runtime PUBLIC include)
-target_link_libraries(conbe_runtime PUBLIC conbe_config conbe_msgs yaml-cpp Threads::Threads
+target_link_libraries(conbe_runtime PUBLIC conbe_config conbe_cli conbe_msgs yaml-cpp Threads::Threads
                                      PRIVATE nlohmann_json::nlohmann_json)

@@ -13,7 +13,7 @@ target_include_directories(conbe_vision SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(conbe_vision PUBLIC ${OpenCV_LIBS} nlohmann_json::nlohmann_json conbe_config)
 
 add_executable(conbe-vision src/vision_main.cpp)
-target_link_libraries(conbe-vision PRIVATE conbe_vision)
+target_link_libraries(conbe-vision PRIVATE conbe_vision conbe_cli)
 
 # Frame -> conbe_msgs::msg::Features, shared by conbe-camera and conbe-replay.
 if(TARGET conbe_msgs)

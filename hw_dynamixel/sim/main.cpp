@@ -12,6 +12,9 @@
 // instead of sleeping (precise, costs CPU: for benchmarks). SIGINT/SIGTERM: final dump, clean exit.
 #include "sim_bus.hpp"
 #include "pty.hpp"
+#include "conbe/runtime/command_line.hpp"
+
+#include <CLI/CLI.hpp>
 
 #include <poll.h>
 #include <sched.h>
@@ -22,6 +25,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <optional>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -43,32 +47,23 @@ struct Options {
   double spin_us = 0;
 };
 
-Options parse(int argc, char** argv) {
-  Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
-      return argv[++i];
-    };
-    if (a == "--config") o.config = value();
-    else if (a == "--bus") o.bus = value();
-    else if (a == "--link") o.link = value();
-    else if (a == "--dump") o.dump = value();
-    else if (a == "--dump-period") o.dump_period_s = std::stod(value());
-    else if (a == "--seed") o.seed = std::stoull(value());
-    else if (a == "--fault-ratio") o.fault_ratio = std::stod(value());
-    else if (a == "--rt-priority") o.rt_priority = std::stoi(value());
-    else if (a == "--spin-us") o.spin_us = std::stod(value());
-    else if (a == "--help" || a == "-h") {
-      std::cout << "conbe-dxl-sim [--config FILE] [--bus FILE] [--link PATH] [--dump PATH] [--dump-period S] "
-                   "[--seed N] [--fault-ratio R] [--rt-priority P] [--spin-us N]\n";
-      std::exit(0);
-    } else {
-      throw std::invalid_argument("unknown argument '" + a + "'");
-    }
-  }
-  return o;
+/// Returns the exit code when the command line says to stop at once (--help, --version, a usage error).
+std::optional<int> parse(int argc, char** argv, Options& o) {
+  conbe::rt::CommandLine cli("conbe-dxl-sim", "A Dynamixel bus on a pty: servos with their control tables, wire timing, "
+                                              "physics and seeded faults");
+  CLI::App& app = cli.app();
+  app.add_option("--config", o.config, "servos and physics (bringup/config/dxl_sim.yaml)")->check(CLI::ExistingFile.description(""))->type_name("FILE");
+  app.add_option("--bus", o.bus, "take the servo list of this hw_dynamixel.yaml")->check(CLI::ExistingFile.description(""))->type_name("FILE");
+  app.add_option("--link", o.link, "make PATH a symlink to the pty (removed at exit)")->type_name("PATH");
+  app.add_option("--dump", o.dump, "write every control table and fault counter as JSON to PATH")->type_name("PATH");
+  app.add_option("--dump-period", o.dump_period_s, "seconds between dumps (default 0.1)")->check(CLI::PositiveNumber)->type_name("S");
+  app.add_option("--seed", o.seed, "fault seed (default: the config's)");
+  app.add_option("--fault-ratio", o.fault_ratio, "faults per reply, split over drops, corrupt bytes, error bits")
+      ->check(CLI::Range(0.0, 1.0))->type_name("R");
+  app.add_option("--rt-priority", o.rt_priority, "ask for SCHED_FIFO P (best effort)")->check(CLI::Range(0, 99))->type_name("P");
+  app.add_option("--spin-us", o.spin_us, "busy-wait the last N us before each reply (benchmarks)")
+      ->check(CLI::Range(0.0, 100000.0))->type_name("N");
+  return cli.parse(argc, argv);
 }
 
 void write_dump(const std::string& path, const nlohmann::json& j) {
@@ -178,7 +173,9 @@ int run(const Options& o) {
 
 int main(int argc, char** argv) {
   try {
-    return run(parse(argc, argv));
+    Options options;
+    if (const auto exit_code = parse(argc, argv, options)) return *exit_code;
+    return run(options);
   } catch (const conbe::rt::ConfigError& e) {
     std::cerr << "conbe-dxl-sim: config error: " << e.what() << std::endl;
     return 2;

@@ -314,7 +314,7 @@ int main(int argc, char** argv) {
 
     h.thread = std::thread(cycle_loop, std::ref(h), p.get_double("cycle_rate_hz"),
                            static_cast<int>(p.get_int("rt_priority")), std::cref(log));
-  });
+  }, conbe::rt::NodeOptions::described("The only process that opens the Dynamixel bus (Protocol 1.0): joint_targets -> SYNC_WRITE, joint_states, diagnostics"));
 
   // spin() has returned (signal, shutdown or error) and the Node is gone: leave the arm safe.
   h.stop = true;

@@ -4,6 +4,9 @@
 // by default a private folder in /tmp is made and removed.
 #include "conbe/launch/launch_file.hpp"
 #include "conbe/launch/supervisor.hpp"
+#include "conbe/runtime/command_line.hpp"
+
+#include <CLI/CLI.hpp>
 
 #include <unistd.h>
 
@@ -14,32 +17,24 @@
 int main(int argc, char** argv) {
   conbe::rt::Logger log("launch");
   std::string file;
+  std::string dds;
   std::string run_dir;
-  std::vector<std::string> overrides;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--help" || arg == "-h") {
-      std::cout << "usage: conbe-launch FILE.yaml [--dds FILE] [--run-dir DIR] [name:=value | component.name:=value ...]\n";
-      return 0;
-    }
-    if (arg == "--dds" && i + 1 < argc) {
-      const std::string dds = std::filesystem::absolute(argv[++i]).string();
-      setenv("CONBE_DDS_CONFIG", dds.c_str(), 1);  // every component reads it
-    } else if (arg == "--run-dir" && i + 1 < argc) {
-      run_dir = std::filesystem::absolute(argv[++i]).lexically_normal().string();
-    } else if (arg.find(":=") != std::string::npos) {
-      overrides.push_back(arg);
-    } else if (file.empty()) {
-      file = arg;
-    } else {
-      log.error("unexpected argument '", arg, "'");
-      return 2;
-    }
-  }
-  if (file.empty()) {
-    log.error("usage: conbe-launch FILE.yaml [--dds FILE] [name:=value ...]");
-    return 2;
-  }
+  conbe::rt::CommandLine cli("conbe-launch",
+                             "Starts the components of a launch file, each as its own process, in order; restarts "
+                             "them by their policy; stops them in reverse order on SIGINT/SIGTERM");
+  cli.overrides_for_components();
+  cli.app().add_option("file", file, "launch file (bringup/sim.yaml, robot.yaml, monitor.yaml)")->required()->check(CLI::ExistingFile.description(""));
+  cli.app()
+      .add_option("--dds", dds, "DDS configuration file for every component (sets $CONBE_DDS_CONFIG)")
+      ->check(CLI::ExistingFile.description(""))
+      ->type_name("FILE");
+  cli.app()
+      .add_option("--run-dir", run_dir, "use and keep DIR as ${run_dir} (default: a private folder in /tmp, removed)")
+      ->type_name("DIR");
+  if (const auto exit_code = cli.parse(argc, argv)) return *exit_code;
+  if (!dds.empty()) setenv("CONBE_DDS_CONFIG", std::filesystem::absolute(dds).string().c_str(), 1);  // every component reads it
+  if (!run_dir.empty()) run_dir = std::filesystem::absolute(run_dir).lexically_normal().string();
+  const std::vector<std::string>& overrides = cli.overrides();
   const bool keep_run_dir = !run_dir.empty();
   if (keep_run_dir) {
     std::error_code ec;

@@ -83,5 +83,5 @@ int main(int argc, char** argv) {
     });
     node.set_status(conbe::rt::Health::Ok, std::string("running (") + std::string(emo::name(config.mode)) + ", " +
                                                std::string(emo::name(config.selection)) + ")");
-  });
+  }, conbe::rt::NodeOptions::described("The behavior selection of thesis 4.3.2: emotion and factors -> behavior"));
 }

@@ -121,5 +121,5 @@ int main(int argc, char** argv) {
       c->image = node.publisher<sensor_msgs::msg::Image>("image/" + c->camera, conbe::rt::Qos::Sensor);
     node.set_status(conbe::rt::Health::Ok, "capturing from " + p.get_string("device"));
     node.every(std::chrono::nanoseconds(static_cast<int64_t>(1e9 / c->rate_hz)), [c] { c->tick(); });
-  });
+  }, conbe::rt::NodeOptions::described("One camera (head or hand): captures, runs the vision of thesis 4.1.1 and publishes features/<camera>"));
 }

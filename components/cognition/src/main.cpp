@@ -109,5 +109,5 @@ int main(int argc, char** argv) {
     node.set_status(conbe::rt::Health::Ok, "running");
     node.log().info("joining ", p.get_string("motivation_topic"), " and ", p.get_string("features_topic"), " -> ",
                     p.get_string("factors_topic"));
-  });
+  }, conbe::rt::NodeOptions::described("The cognitive process of thesis 4.2: motivation and features/hand -> the two SOMs -> factors"));
 }

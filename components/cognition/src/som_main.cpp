@@ -7,17 +7,20 @@
 
 #include "cognition_params.hpp"
 #include "conbe/cognition/factors.hpp"
+#include "conbe/runtime/command_line.hpp"
 #include "conbe/runtime/config.hpp"
 #include "conbe/som/labels.hpp"
 #include "conbe/som/quality.hpp"
 #include "conbe/som/training.hpp"
 #include "som_pictures.hpp"
 
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <iostream>
 #include <sstream>
 
@@ -36,50 +39,25 @@ struct Options {
   std::string save_emotion;
 };
 
-constexpr const char* kUsage =
-    "usage: conbe-som [--params FILE] [name:=value ...] [--json] [--out DIR] [--sizes 5,10,...]\n"
-    "                 [--save-behavior FILE] [--save-emotion FILE]\n"
-    "Trains the behavior and emotion maps (parameters of conbe-cognition, see --help-params), prints\n"
-    "QE (2-20) and TE (2-21); --out DIR draws the PNG pictures; --sizes the map sizes of the QE-vs-size\n"
-    "curve (Fig. 4-30, each n x n with sigma0 = n / 2).\n";
-
-Options parse(int argc, char** argv, bool& help, bool& help_params) {
-  Options o;
-  auto value = [&](int& i, const std::string& flag) -> std::string {
-    if (i + 1 >= argc) throw std::invalid_argument(flag + " needs a value");
-    return argv[++i];
-  };
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--help" || a == "-h") {
-      help = true;
-    } else if (a == "--help-params") {
-      help_params = true;
-    } else if (a == "--params") {
-      o.params_file = value(i, a);
-    } else if (a == "--json") {
-      o.json = true;
-    } else if (a == "--out") {
-      o.out_dir = value(i, a);
-    } else if (a == "--save-behavior") {
-      o.save_behavior = value(i, a);
-    } else if (a == "--save-emotion") {
-      o.save_emotion = value(i, a);
-    } else if (a == "--sizes") {
-      o.sizes.clear();
-      std::stringstream in(value(i, a));
-      for (std::string s; std::getline(in, s, ',');) {
-        const int n = std::stoi(s);
-        if (n < 3 || n > 500) throw std::invalid_argument("--sizes: each size must be in [3, 500], got " + s);
-        o.sizes.push_back(n);
-      }
-    } else if (a.find(":=") != std::string::npos) {
-      o.overrides.push_back(a);
-    } else {
-      throw std::invalid_argument("unknown argument '" + a + "'");
-    }
-  }
-  return o;
+/// Returns the exit code when the command line says to stop at once (--help, --version, a usage error).
+std::optional<int> parse(int argc, char** argv, const conbe::rt::Parameters& params, Options& o) {
+  conbe::rt::CommandLine cli("conbe-som",
+                             "Trains the behavior and emotion maps (with the parameters of conbe-cognition), prints their "
+                             "QE (2-20) and TE (2-21), saves the maps and draws Figs. 4-26..4-31");
+  cli.parameters(params);
+  CLI::App& app = cli.app();
+  app.add_flag("--json", o.json, "print the errors, the QE-vs-size curve and the schedule as JSON");
+  app.add_option("--out", o.out_dir, "draw the PNG pictures into DIR")->type_name("DIR");
+  app.add_option("--sizes", o.sizes, "map sizes n of the QE-vs-size curve (Fig. 4-30), each n x n with sigma0 = n / 2")
+      ->delimiter(',')
+      ->check(CLI::Range(3, 500))
+      ->type_name("N,N,...");
+  app.add_option("--save-behavior", o.save_behavior, "save the trained behavior map to FILE")->type_name("FILE");
+  app.add_option("--save-emotion", o.save_emotion, "save the trained emotion map to FILE")->type_name("FILE");
+  if (auto exit_code = cli.parse(argc, argv)) return exit_code;
+  o.params_file = cli.params_file();
+  o.overrides = cli.overrides();
+  return std::nullopt;
 }
 
 struct TrainedMap {
@@ -179,14 +157,10 @@ void draw_all(const std::string& dir, const TrainedMap& b, const TrainedMap& e, 
 int main(int argc, char** argv) {
   using namespace conbe::cognition;
   try {
-    bool help = false, help_params = false;
-    const Options o = parse(argc, argv, help, help_params);
     conbe::rt::Parameters params;
     declare_cognition_parameters(params);
-    if (help || help_params) {
-      std::cout << kUsage << (help_params ? "\nparameters:\n" + params.describe() : "");
-      return 0;
-    }
+    Options o;
+    if (const auto exit_code = parse(argc, argv, params, o)) return *exit_code;
     params.load(o.params_file, o.overrides);
     const CognitionSettings s = read_cognition_settings(params);
     PatternSet bp, ep;

@@ -2,13 +2,15 @@
 // (condition 1) or II (condition 2), with ground truth.
 
 #include "conbe/dataset/generator.hpp"
+#include "conbe/runtime/command_line.hpp"
 
 #include <CLI/CLI.hpp>
 
 #include <iostream>
 
 int main(int argc, char** argv) {
-  CLI::App app{"conbe-dataset: synthetic head/hand camera scenes with ground truth (docs/dataset.md)"};
+  conbe::rt::CommandLine cli("conbe-dataset", "Synthetic head/hand camera scenes with ground truth (docs/dataset.md)");
+  CLI::App& app = cli.app();
   conbe::dataset::ScenarioOptions o;
   std::string out;
   std::string name;
@@ -31,7 +33,7 @@ int main(int argc, char** argv) {
   app.add_option("--grasp-distance", o.grasp_distance_cm, "cm, condition 1: distance of the held ball");
   app.add_option("--near-distance", o.near_distance_cm, "cm, condition 2: closest approach");
   app.add_option("--format", format, "avi (MJPG) or png (lossless sequence)")->check(CLI::IsMember({"avi", "png"}));
-  CLI11_PARSE(app, argc, argv);
+  if (const auto exit_code = cli.parse(argc, argv)) return *exit_code;
   if (name.empty()) name = "condition" + std::to_string(o.condition);
   try {
     const long frames = conbe::dataset::generate_dataset(

@@ -76,5 +76,5 @@ int main(int argc, char** argv) {
           n->set_value("condition", conbe::dopamine::to_string(out.condition));
         });
     node.set_status(conbe::rt::Health::Ok, "running");
-  });
+  }, conbe::rt::NodeOptions::described("The naturally occurring dopamine of thesis 4.1.2, from every hand-camera frame"));
 }

@@ -56,5 +56,5 @@ int main(int argc, char** argv) {
                             });
     node.set_status(conbe::rt::Health::Ok, std::string("running (") + std::string(emo::name(config.mode)) + ", " +
                                                std::string(emo::name(config.selection)) + ")");
-  });
+  }, conbe::rt::NodeOptions::described("The emotional state transition of thesis 4.3.1 (Markov model): factors -> emotion"));
 }

@@ -197,5 +197,5 @@ int main(int argc, char** argv) {
     });
     node.every(republish, [p] { p->render_and_publish(p->stamp); });
     node.set_status(conbe::rt::Health::Ok, p->display ? "running, windows open" : "running, headless");
-  });
+  }, conbe::rt::NodeOptions::described("The eye simulator of thesis 3.1.2: emotion, behavior and gaze -> eyes/image (and windows)"));
 }

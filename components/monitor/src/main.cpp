@@ -1,7 +1,7 @@
 // conbe-monitor: a strictly read-only view of the robot's DDS graph, from any host of the domain.
 //   conbe-monitor list [--wait S]            topics, types, publishers and subscribers (host, process)
-//   conbe-monitor echo TOPIC [--json] [--count N]
-//   conbe-monitor hz TOPIC [--window N] [--count N]
+//   conbe-monitor echo TOPIC [--json] [--count N] [--wait S]
+//   conbe-monitor hz TOPIC [--window N] [--count N] [--wait S]
 //   conbe-monitor robot                      one live line: frame, motivation, emotion, behavior
 // TOPIC is a ROS name (/conbe/emotion), a conbe-relative name (emotion) or a DDS name (rt/conbe/emotion).
 #include "conbe/cognition/classes.hpp"
@@ -9,6 +9,7 @@
 #include "conbe/runtime/node.hpp"
 #include "conbe/runtime/time.hpp"
 
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
@@ -43,28 +44,26 @@ struct Options {
   long window = 100;
 };
 
-Options parse(const std::vector<std::string>& args) {
-  Options o;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw std::invalid_argument(a + " needs a value");
-      return args[++i];
-    };
-    if (a == "--json") o.json = true;
-    else if (a == "--count") o.count = std::stol(next());
-    else if (a == "--wait") o.wait_s = std::stod(next());
-    else if (a == "--window") o.window = std::stol(next());
-    else if (o.command.empty()) o.command = a;
-    else if (o.topic.empty()) o.topic = a;
-    else throw std::invalid_argument("unexpected argument '" + a + "'");
-  }
-  if (o.command != "list" && o.command != "echo" && o.command != "hz" && o.command != "robot")
-    throw std::invalid_argument(
-        "usage: conbe-monitor list | echo TOPIC [--json] [--count N] | hz TOPIC [--window N] | robot");
-  if ((o.command == "echo" || o.command == "hz") && o.topic.empty())
-    throw std::invalid_argument(o.command + " needs a TOPIC");
-  return o;
+/// The subcommands, on the command line every conbe executable shares.
+void add_subcommands(CLI::App& app, Options& o) {
+  app.require_subcommand(1);
+  auto wait = [&o](CLI::App* cmd, const std::string& what) {
+    cmd->add_option("--wait", o.wait_s, what)->check(CLI::NonNegativeNumber)->type_name("S");
+  };
+  auto* list = app.add_subcommand("list", "Topics, types, publishers and subscribers (host, process)");
+  wait(list, "seconds of discovery before printing (default 2)");
+  auto* echo = app.add_subcommand("echo", "Print every sample of TOPIC");
+  echo->add_option("topic", o.topic, "ROS name (/conbe/emotion), conbe-relative (emotion) or DDS name")->required();
+  echo->add_flag("--json", o.json, "one JSON object a line");
+  echo->add_option("--count", o.count, "exit after N samples (default: until stopped)")->check(CLI::PositiveNumber);
+  wait(echo, "give up after S seconds without a publisher (default: wait until stopped)");
+  auto* hz = app.add_subcommand("hz", "Rate of TOPIC: average, min, max, std dev over a window");
+  hz->add_option("topic", o.topic, "ROS name, conbe-relative or DDS name")->required();
+  hz->add_option("--window", o.window, "samples in the window (default 100)")->check(CLI::Range(2, 1000000));
+  hz->add_option("--count", o.count, "exit after N samples (default: until stopped)")->check(CLI::PositiveNumber);
+  wait(hz, "give up after S seconds without a publisher (default: wait until stopped)");
+  app.add_subcommand("robot", "One live line: frame, motivation, emotion, behavior");
+  for (auto* cmd : app.get_subcommands([](CLI::App*) { return true; })) cmd->final_callback([&o, cmd] { o.command = cmd->get_name(); });
 }
 
 std::string endpoint_line(const EndpointInfo& e) {
@@ -157,13 +156,15 @@ void watch_robot(Node& node) {
 
 int main(int argc, char** argv) {
   conbe::rt::Parameters params;
+  Options o;
   conbe::rt::NodeOptions options;
+  options.description = "conbe-monitor: a read-only view of the robot's DDS graph, from any host of the domain";
+  options.command_line = [&o](CLI::App& app) { add_subcommands(app, o); };
   options.heartbeat = false;
   options.observer = true;
   return conbe::rt::run_component(
       "monitor", params, argc, argv,
-      [](Node& node) {
-        const Options o = parse(node.positional_args());
+      [&o](Node& node) {
         if (o.command == "robot") {
           watch_robot(node);
           return;

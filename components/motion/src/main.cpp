@@ -152,5 +152,5 @@ int main(int argc, char** argv) {
     const auto period = std::chrono::nanoseconds(static_cast<int64_t>(1e9 / node.params().get_double("min_rate_hz")));
     node.every(period / 2, [p, period] { p->on_timer(period); });
     node.set_status(conbe::rt::Health::Ok, "running");
-  });
+  }, conbe::rt::NodeOptions::described("Posture and head control of thesis 3.3 and the behaviors of Table 4.2 -> joint_targets/{arm,head}"));
 }

@@ -40,5 +40,5 @@ int main(int argc, char** argv) {
           n->set_value("value", out.value);
         });
     node.set_status(conbe::rt::Health::Ok, "running");
-  });
+  }, conbe::rt::NodeOptions::described("The motivation of thesis 4.1.3 (eq. 4-19), from the total dopamine"));
 }

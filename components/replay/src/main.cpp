@@ -223,5 +223,5 @@ int main(int argc, char** argv) {
     r->last_progress = r->start;
     node.set_status(conbe::rt::Health::Ok, "playing");
     node.every(std::chrono::milliseconds(1), [r] { r->pump(); r->finish_if_done(); });
-  });
+  }, conbe::rt::NodeOptions::described("Stands in for both cameras: plays a dataset (docs/dataset.md) as features/{head,hand}"));
 }

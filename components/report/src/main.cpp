@@ -262,5 +262,5 @@ int main(int argc, char** argv) {
     node.log().info("replaying ", dataset.string(), " in lockstep (", mode, ")");
     node.every(std::chrono::milliseconds(20), [run] { run->tick(); });
     node.set_status(conbe::rt::Health::Ok, "running the chain");
-  });
+  }, conbe::rt::NodeOptions::described("Runs the chain replay -> ... -> behavior on a dataset in lockstep and writes the timeline (Figs. 4-37, 4-42)"));
 }

@@ -1,10 +1,13 @@
 // The component runtime: the only code of conbe that creates DDS entities.
 #include "conbe/runtime/node.hpp"
 
+#include "conbe/runtime/command_line.hpp"
 #include "conbe/runtime/time.hpp"
 #include "dds_entities.hpp"
 
 #include <DiagnosticArrayPubSubTypes.h>
+
+#include <CLI/CLI.hpp>
 
 #include <pthread.h>
 #include <signal.h>
@@ -14,6 +17,7 @@
 #include <atomic>
 #include <condition_variable>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <list>
@@ -28,6 +32,13 @@ namespace conbe::rt {
 namespace dds = eprosima::fastdds::dds;
 
 namespace detail {
+
+/// What the user typed to start this process (the name --help and errors show).
+std::string program_name(int argc, char** argv, std::string component) {
+  if (argc > 0 && argv[0] && *argv[0]) return std::filesystem::path(argv[0]).filename().string();
+  std::replace(component.begin(), component.end(), '_', '-');
+  return "conbe-" + component;
+}
 
 std::string hostname() {
   char name[256] = {};
@@ -279,37 +290,13 @@ class DiscoveryListener : public dds::DomainParticipantListener {
   std::map<std::string, EndpointInfo> endpoints_;          // by GUID
 };
 
-class HelpRequested : public std::runtime_error {
+/// Thrown by the constructor when the command line said to exit at once (--help, --version: 0; a
+/// usage error: 2); the message is already printed.
+class ExitRequested : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit ExitRequested(int code) : std::runtime_error("exit requested"), code(code) {}
+  int code;
 };
-
-struct CommandLine {
-  std::string params_file;
-  std::string dds_file;
-  std::vector<std::string> overrides;
-  std::vector<std::string> positional;
-  bool help = false;
-};
-
-CommandLine parse_command_line(int argc, char** argv) {
-  CommandLine cl;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    auto value = [&](const char* option) {
-      if (i + 1 >= argc) throw ConfigError(std::string("command line: ") + option + " needs a file");
-      return std::string(argv[++i]);
-    };
-    if (arg == "--params") cl.params_file = value("--params");
-    else if (arg.rfind("--params=", 0) == 0) cl.params_file = arg.substr(9);
-    else if (arg == "--dds") cl.dds_file = value("--dds");
-    else if (arg.rfind("--dds=", 0) == 0) cl.dds_file = arg.substr(6);
-    else if (arg == "--help" || arg == "-h") cl.help = true;
-    else if (arg.find(":=") != std::string::npos) cl.overrides.push_back(arg);
-    else cl.positional.push_back(arg);
-  }
-  return cl;
-}
 
 class NodeImpl {
  public:
@@ -317,11 +304,17 @@ class NodeImpl {
       : name_(std::move(name)), params_(std::move(params)), log_(name_), options_(options) {
     if (const char* level = std::getenv("CONBE_LOG_LEVEL"); level && std::string(level) == "debug")
       log_.set_threshold(LogLevel::Debug);
-    const CommandLine cl = parse_command_line(argc, argv);
-    if (cl.help) throw HelpRequested(params_.describe());
-    positional_ = cl.positional;
-    params_.load(cl.params_file, cl.overrides);
-    dds_config_ = DdsConfig::load(cl.dds_file);
+    CommandLine cli(program_name(argc, argv, name_), options_.description.empty() ? "conbe component " + name_ : options_.description);
+    cli.parameters(params_);
+    std::string dds_file;
+    cli.app()
+        .add_option("--dds", dds_file, "DDS configuration file (discovery, transports); default $CONBE_DDS_CONFIG")
+        ->check(CLI::ExistingFile.description(""))
+        ->type_name("FILE");
+    if (options_.command_line) options_.command_line(cli.app());
+    if (const auto exit_code = cli.parse(argc, argv)) throw ExitRequested(*exit_code);
+    params_.load(cli.params_file(), cli.overrides());
+    dds_config_ = DdsConfig::load(dds_file);
     self_.name = name_;
     self_.host = hostname();
     self_.pid = static_cast<long>(getpid());
@@ -467,7 +460,6 @@ class NodeImpl {
   NodeOptions options_;
   DdsConfig dds_config_;
   ParticipantRecord self_;
-  std::vector<std::string> positional_;
 
   mutable std::mutex mutex_;
   Health health_ = Health::Ok;
@@ -498,7 +490,6 @@ Node::~Node() = default;
 const std::string& Node::name() const { return impl_->name_; }
 const Parameters& Node::params() const { return impl_->params_; }
 const Logger& Node::log() const { return impl_->log_; }
-const std::vector<std::string>& Node::positional_args() const { return impl_->positional_; }
 
 std::string Node::dds_topic_name(const std::string& topic) {
   if (!topic.empty() && topic[0] == '/') return "rt" + topic;
@@ -564,10 +555,8 @@ int run_component(const std::string& name, Parameters params, int argc, char** a
     const int code = node.spin();
     node.log().info("stopped");
     return code;
-  } catch (const detail::HelpRequested& help) {
-    std::cout << "usage: conbe-" << name << " [--params FILE] [--dds FILE] [name:=value ...]\n\nparameters:\n"
-              << help.what();
-    return 0;
+  } catch (const detail::ExitRequested& exit) {
+    return exit.code;
   } catch (const ConfigError& e) {
     Logger(name).error("configuration error: ", e.what());
     return 2;

@@ -235,7 +235,7 @@ std::string Parameters::resolve_path(const std::string& path) const {
 std::string Parameters::describe() const {
   std::ostringstream out;
   for (const auto& s : specs_) {
-    out << "  " << std::left << std::setw(28) << s.name << std::setw(10) << type_name(s.type);
+    out << "  " << std::left << std::setw(27) << s.name << " " << std::setw(9) << type_name(s.type) << " ";
     if (s.type == ParamType::Section) {
       out << (s.default_value ? "optional" : "required");
     } else if (s.default_value) {

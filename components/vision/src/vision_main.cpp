@@ -3,12 +3,14 @@
 // Table 4.1 on one's own pictures. Images are taken as consecutive frames of one camera ("moved"
 // compares each with the previous one).
 
+#include "conbe/runtime/command_line.hpp"
 #include "conbe/runtime/config.hpp"
 #include "conbe/vision/annotate.hpp"
 #include "conbe/vision/feature_extractor.hpp"
 #include "conbe/vision/features_json.hpp"
 #include "conbe/vision/vision_config_yaml.hpp"
 
+#include <CLI/CLI.hpp>
 #include <opencv2/imgcodecs.hpp>
 
 #include <filesystem>
@@ -16,39 +18,21 @@
 #include <string>
 #include <vector>
 
-namespace {
-
-constexpr const char* kUsage =
-    "usage: conbe-vision [--config vision.yaml] [--annotate DIR] IMAGE...\n"
-    "  Prints one JSON line per image: the features of thesis 4.1.1 (80x60, Table 4.1 classes).\n"
-    "  --config FILE   the vision: block of bringup/config/vision.yaml (default: thesis values)\n"
-    "  --annotate DIR  writes DIR/<image name>.png with bounding boxes, circles and centroids\n";
-
-}  // namespace
-
 int main(int argc, char** argv) {
   std::string config_path;
   std::string annotate_dir;
   std::vector<std::string> images;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--help" || arg == "-h") {
-      std::cout << kUsage;
-      return 0;
-    }
-    if ((arg == "--config" || arg == "--annotate") && i + 1 < argc) {
-      (arg == "--config" ? config_path : annotate_dir) = argv[++i];
-    } else if (arg.rfind("--", 0) == 0) {
-      std::cerr << "conbe-vision: unknown option '" << arg << "'\n" << kUsage;
-      return 2;
-    } else {
-      images.push_back(arg);
-    }
-  }
-  if (images.empty()) {
-    std::cerr << kUsage;
-    return 2;
-  }
+  conbe::rt::CommandLine cli("conbe-vision",
+                             "Prints one JSON line per image: the features of thesis 4.1.1 (80x60, Table 4.1 classes); "
+                             "the images are consecutive frames of one camera");
+  cli.app().add_option("images", images, "image files (anything OpenCV reads)")->required();
+  cli.app()
+      .add_option("--config", config_path, "the vision: block of bringup/config/vision.yaml (default: thesis values)")
+      ->check(CLI::ExistingFile.description(""))
+      ->type_name("FILE");
+  cli.app().add_option("--annotate", annotate_dir, "write DIR/<image name>.png with bounding boxes, circles, centroids")
+      ->type_name("DIR");
+  if (const auto exit_code = cli.parse(argc, argv)) return *exit_code;
   conbe::vision::VisionConfig config;
   try {
     config = conbe::vision::load_vision_config_file(config_path);

@@ -11,6 +11,9 @@
 #include "conbe/som/quality.hpp"
 #include "conbe/som/random.hpp"
 #include "conbe/som/training.hpp"
+#include "conbe/runtime/command_line.hpp"
+
+#include <CLI/CLI.hpp>
 
 #include <sys/resource.h>
 #include <unistd.h>
@@ -112,19 +115,14 @@ double field(const std::string& text, const std::string& key) {
 int main(int argc, char** argv) {
   int rlen = 10, samples = 10000, size = 100, repeat = 5;
   bool with_r = true;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto next = [&] { return i + 1 < argc ? std::atoi(argv[++i]) : 0; };
-    if (a == "--rlen") rlen = next();
-    else if (a == "--samples") samples = next();
-    else if (a == "--size") size = next();
-    else if (a == "--repeat") repeat = std::max(1, next());
-    else if (a == "--no-r") with_r = false;
-    else {
-      std::fprintf(stderr, "usage: conbe-bench-cognition [--rlen N] [--samples N] [--size N] [--repeat N] [--no-r]\n");
-      return 2;
-    }
-  }
+  conbe::rt::CommandLine cli("conbe-bench-cognition",
+                             "SOM benchmark: Table 4.4 training, BMU search, a large map against R kohonen");
+  cli.app().add_option("--rlen", rlen, "epochs of the large map (default 10)")->check(CLI::PositiveNumber);
+  cli.app().add_option("--samples", samples, "samples of the large map (default 10000)")->check(CLI::PositiveNumber);
+  cli.app().add_option("--size", size, "the large map is N x N (default 100)")->check(CLI::Range(3, 1000));
+  cli.app().add_option("--repeat", repeat, "repetitions of each timing (default 5)")->check(CLI::PositiveNumber);
+  cli.app().add_flag("!--no-r", with_r, "skip the R kohonen reference");
+  if (const auto exit_code = cli.parse(argc, argv)) return *exit_code;
 
   // 1. Both thesis maps, Table 4.4.
   const auto bn = conbe::cognition::behavior_class_names();

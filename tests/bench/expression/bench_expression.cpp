@@ -6,6 +6,9 @@
 // "chain N frames/s" (see docs/expression.md).
 #include "conbe/behavior/behavior_model.hpp"
 #include "conbe/emotion/emotion_model.hpp"
+#include "conbe/runtime/command_line.hpp"
+
+#include <CLI/CLI.hpp>
 
 #include <chrono>
 #include <cstdio>
@@ -89,7 +92,10 @@ void bench(const char* label, emotion::SelectionMode selection, long steps, cons
 }  // namespace
 
 int main(int argc, char** argv) {
-  const long steps = argc > 1 ? std::atol(argv[1]) : 2000000;
+  long steps = 2000000;
+  conbe::rt::CommandLine cli("conbe-bench-expression", "Emotion and behavior steps per second, argmax and sampling");
+  cli.app().add_option("steps", steps, "steps per measurement (default 2000000)")->check(CLI::PositiveNumber);
+  if (const auto exit_code = cli.parse(argc, argv)) return *exit_code;
   const Inputs in = make_inputs(4096);
   std::printf("conbe-bench-expression: %ld steps per measurement, one thread\n", steps);
   bench("argmax", emotion::SelectionMode::Argmax, steps, in);

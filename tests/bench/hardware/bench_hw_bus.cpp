@@ -19,6 +19,9 @@
 #include "conbe/hw_dynamixel/wire_timing.hpp"
 #include "conbe/testing/process.hpp"
 #include "conbe/testing/temp_dir.hpp"
+#include "conbe/runtime/command_line.hpp"
+
+#include <CLI/CLI.hpp>
 
 #include <sched.h>
 #include <sys/prctl.h>
@@ -54,11 +57,11 @@ int main(int argc, char** argv) {
   int cycles = 2000;
   bool rt = false;
   bool wire_timing = true;
-  for (int i = 1; i < argc; ++i) {
-    if (std::string(argv[i]) == "--rt") rt = true;
-    else if (std::string(argv[i]) == "--no-wire-timing") wire_timing = false;
-    else cycles = std::atoi(argv[i]);
-  }
+  conbe::rt::CommandLine cli("conbe-bench-hw-bus", "Bus transaction times over conbe-dxl-sim's pty, against the wire-time limits");
+  cli.app().add_option("cycles", cycles, "transactions per case (default 2000)")->check(CLI::PositiveNumber);
+  cli.app().add_flag("--rt", rt, "SCHED_FIFO for the bench and the simulator (best effort)");
+  cli.app().add_flag("!--no-wire-timing", wire_timing, "the simulator answers at once instead of at wire speed");
+  if (const auto exit_code = cli.parse(argc, argv)) return *exit_code;
   prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);
   if (rt) {
     sched_param sp{};

@@ -12,6 +12,9 @@
 #include "conbe/runtime/node.hpp"
 #include "conbe/runtime/time.hpp"
 #include "conbe/testing/process.hpp"
+#include "conbe/runtime/command_line.hpp"
+
+#include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <atomic>
@@ -209,7 +212,10 @@ void bench_process(int frames) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int frames = argc > 1 ? std::max(10, std::atoi(argv[1])) : 3000;
+  int frames = 3000;
+  conbe::rt::CommandLine cli("conbe-bench-motion", "Posture search, controller, eyes rendering and conbe-motion's frame rate");
+  cli.app().add_option("frames", frames, "frames through conbe-motion (default 3000)")->check(CLI::Range(10, 100000000));
+  if (const auto exit_code = cli.parse(argc, argv)) return *exit_code;
   bench_posture();
   bench_controller();
   bench_eyes();

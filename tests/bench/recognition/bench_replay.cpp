@@ -4,6 +4,9 @@
 // [window, default 8]
 
 #include "conbe/dataset/generator.hpp"
+#include "conbe/runtime/command_line.hpp"
+
+#include <CLI/CLI.hpp>
 #include "conbe/testing/process.hpp"
 #include "conbe/testing/temp_dir.hpp"
 
@@ -16,8 +19,14 @@
 using namespace std::chrono_literals;
 
 int main(int argc, char** argv) {
-  const std::string arg = argc > 1 ? argv[1] : "20";
-  const std::string window = argc > 2 ? argv[2] : "8";
+  std::string arg = "20";
+  std::string window = "8";
+  conbe::rt::CommandLine cli("conbe-bench-replay", "Lockstep replay throughput through conbe-dopamine and conbe-motivation");
+  cli.app()
+      .add_option("dataset", arg, "a dataset folder, or the seconds of a generated dataset (default 20)")
+      ->check(CLI::ExistingDirectory | CLI::PositiveNumber);
+  cli.app().add_option("window", window, "replay's lockstep window in frames (default 8)")->check(CLI::Range(1, 31));
+  if (const auto exit_code = cli.parse(argc, argv)) return *exit_code;
   conbe::testing::TempDir dir;
   std::string dataset = dir.file("ds");
   long frames = 0;

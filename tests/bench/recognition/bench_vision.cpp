@@ -3,6 +3,9 @@
 
 #include "conbe/dataset/scene_renderer.hpp"
 #include "conbe/vision/feature_extractor.hpp"
+#include "conbe/runtime/command_line.hpp"
+
+#include <CLI/CLI.hpp>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
@@ -28,7 +31,10 @@ Stats stats(std::vector<double> v) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int rounds = argc > 1 ? std::atoi(argv[1]) : 20;
+  int rounds = 20;
+  conbe::rt::CommandLine cli("conbe-bench-vision", "Vision time per frame on the bundled scenes, against cv::resize alone");
+  cli.app().add_option("rounds", rounds, "rounds over 200 frames (default 20)")->check(CLI::PositiveNumber);
+  if (const auto exit_code = cli.parse(argc, argv)) return *exit_code;
   cv::setNumThreads(1);  // one core
   std::vector<cv::Mat> frames;
   for (int condition : {1, 2}) {

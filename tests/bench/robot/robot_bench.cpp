@@ -9,6 +9,9 @@
 // Numbers are printed, never asserted.
 #include "conbe/testing/process.hpp"
 #include "conbe/testing/temp_dir.hpp"
+#include "conbe/runtime/command_line.hpp"
+
+#include <CLI/CLI.hpp>
 
 #include <dirent.h>
 #include <unistd.h>
@@ -117,7 +120,11 @@ Latency read_latency(const std::string& csv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::string dataset = argc > 1 ? argv[1] : std::string(CONBE_BUILD_DIR) + "/datasets/condition1";
+  std::string dataset = std::string(CONBE_BUILD_DIR) + "/datasets/condition1";
+  conbe::rt::CommandLine cli("conbe-bench-robot",
+                             "The whole robot (bringup/sim.yaml): frame->bus latency, CPU, memory, launch to first goal, lockstep rate");
+  cli.app().add_option("dataset", dataset, "dataset folder (default: the bundled condition1)")->check(CLI::ExistingDirectory);
+  if (const auto exit_code = cli.parse(argc, argv)) return *exit_code;
   const std::string launch_file = std::string(CONBE_SOURCE_DIR) + "/bringup/sim.yaml";
   conbe::testing::TempDir dir;
   setenv("ROS_DOMAIN_ID", std::to_string(conbe::testing::unique_domain_id()).c_str(), 1);

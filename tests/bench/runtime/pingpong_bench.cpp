@@ -3,6 +3,9 @@
 //   conbe-bench-pingpong [SAMPLES]        (default 10000)
 // The pong side is this same executable started as a child ("pong-runtime" / "pong-raw").
 #include "conbe/runtime/node.hpp"
+#include "conbe/runtime/command_line.hpp"
+
+#include <CLI/CLI.hpp>
 
 #include <MotivationPubSubTypes.h>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
@@ -214,9 +217,14 @@ long memory_kb(pid_t pid, const std::string& field) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc > 1 && std::string(argv[1]) == "pong-runtime") return runtime_pong(1, argv);
-  if (argc > 1 && std::string(argv[1]) == "pong-raw") return raw_pong();
-  const int samples = argc > 1 ? std::atoi(argv[1]) : 10000;
+  int samples = 10000;
+  conbe::rt::CommandLine cli("conbe-bench-pingpong", "Round trip of a reliable sample on this host: raw Fast DDS, then the conbe runtime");
+  cli.app().add_option("samples", samples, "round trips per measurement (default 10000)")->check(CLI::Range(1, 100000000));
+  auto* pong_runtime = cli.app().add_subcommand("pong-runtime", "the answering end through the runtime (started by the bench)");
+  auto* pong_raw = cli.app().add_subcommand("pong-raw", "the answering end on raw Fast DDS (started by the bench)");
+  if (const auto exit_code = cli.parse(argc, argv)) return *exit_code;
+  if (pong_runtime->parsed()) return runtime_pong(1, argv);
+  if (pong_raw->parsed()) return raw_pong();
   if (!std::getenv("ROS_DOMAIN_ID")) setenv("ROS_DOMAIN_ID", std::to_string(100 + getpid() % 100).c_str(), 1);
   const std::string self = std::filesystem::canonical("/proc/self/exe").string();
 

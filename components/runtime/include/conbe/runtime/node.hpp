@@ -11,7 +11,9 @@
 //     });
 //   }
 //
-// Command line of every component:  [--params FILE] [--dds FILE] [name:=value ...] [--help]
+// Command line of every component (see command_line.hpp):
+//   conbe-<name> [--params FILE] [--dds FILE] [name:=value ...] [--help] [--version]
+// plus what NodeOptions::command_line adds (conbe-monitor's subcommands).
 // One participant per process. Callbacks (subscriptions and timers) run one at a time, in arrival
 // order per topic, while spin() runs, so component code needs no locks. (A subscription's callback
 // may run on the DDS thread that received the sample, to save a thread hop; never two at once.)
@@ -29,6 +31,10 @@
 #include <memory>
 #include <string>
 #include <vector>
+
+namespace CLI {
+class App;
+}
 
 namespace conbe::rt {
 
@@ -69,15 +75,27 @@ struct EndpointInfo {
 };
 
 struct NodeOptions {
+  std::string description;  // the first line of --help
+  /// Adds the component's own flags, positionals or subcommands to its command line; the variables
+  /// they are bound to must outlive the Node (they are set while it is constructed).
+  std::function<void(CLI::App&)> command_line;
   bool install_signal_handlers = true;
   bool heartbeat = true;  // 1 Hz diagnostics; off for pure tools such as conbe-monitor
   bool observer = false;  // sees every endpoint of the domain, also through a discovery server (monitor)
+
+  /// The defaults, with the first line of --help.
+  static NodeOptions described(std::string description) {
+    NodeOptions options;
+    options.description = std::move(description);
+    return options;
+  }
 };
 
 class Node {
  public:
   /// Parses the command line, loads and validates `params`, creates the participant.
-  /// Throws ConfigError (bad parameters) or std::runtime_error (DDS could not start).
+  /// Throws ConfigError (bad parameters) or std::runtime_error (DDS could not start); after --help,
+  /// --version or a usage error (already printed) it throws what only run_component catches.
   Node(std::string name, Parameters params, int argc, char** argv, NodeOptions options = {});
   ~Node();
   Node(const Node&) = delete;
@@ -86,8 +104,6 @@ class Node {
   [[nodiscard]] const std::string& name() const;
   [[nodiscard]] const Parameters& params() const;
   [[nodiscard]] const Logger& log() const;
-  /// Arguments that were neither options nor name:=value (e.g. monitor subcommands).
-  [[nodiscard]] const std::vector<std::string>& positional_args() const;
 
   /// `topic` is the ROS-style relative name ("features/head"); the DDS topic is "rt/conbe/<topic>".
   /// A name starting with '/' is taken as absolute ("/rosout" -> "rt/rosout").
@@ -128,7 +144,8 @@ class Node {
 };
 
 /// Runs a component: builds the Node, calls `setup`, spins, and turns every error into a clear
-/// message and a non-zero exit code (2 for bad configuration, 1 otherwise).
+/// message and a non-zero exit code (2 for a bad command line or configuration, 1 otherwise).
+/// --help and --version print and return 0 before any DDS entity exists.
 int run_component(const std::string& name, Parameters params, int argc, char** argv,
                   const std::function<void(Node&)>& setup, NodeOptions options = {});
 
