@@ -23,7 +23,16 @@ add_custom_command(
   COMMENT "fastddsgen: generating C++ for ${CMAKE_CURRENT_SOURCE_DIR}"
   VERBATIM)
 
-add_library(conbe_msgs STATIC ${gen_sources})
+# The IDL texts themselves, for the ROS 2 .msg schemas (ros2msg) that tools such as Foxglove decode with.
+add_custom_command(
+  OUTPUT ${gen_dir}/idl_sources.cpp
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR} "-DIDL_FILES=${idl_files}"
+          -DOUTPUT=${gen_dir}/idl_sources.cpp -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_idl.cmake
+  DEPENDS ${idl_files} embed_idl.cmake
+  COMMENT "embedding the IDL texts"
+  VERBATIM)
+
+add_library(conbe_msgs STATIC ${gen_sources} ${gen_dir}/idl_sources.cpp)
 target_include_directories(conbe_msgs SYSTEM PUBLIC ${gen_dir})
 target_link_libraries(conbe_msgs PUBLIC fastcdr fastrtps)
 target_compile_options(conbe_msgs PRIVATE -w)

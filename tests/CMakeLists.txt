@@ -1,4 +1,7 @@
 add_subdirectory(support)
+if(TARGET conbe-interface)
+  add_subdirectory(js)
+endif()
 
 # Each test folder brings its own CMakeLists.txt.
 foreach(kind unit integration replay bench)

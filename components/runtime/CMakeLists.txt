@@ -20,6 +20,9 @@ add_library(conbe_runtime STATIC
   src/time.cpp
   src/dds_config.cpp
   src/type_support.cpp
+  src/raw_message.cpp
+  src/ros2msg.cpp
+  src/schema_registry.cpp
   src/dds_entities.cpp
   src/node.cpp)
 target_include_directories(conbe_runtime PUBLIC include)

@@ -147,6 +147,10 @@ dds::Topic* DdsEntities::topic(const std::string& dds_topic, const TypeInfo& typ
                              type.name);
     return it->second;
   }
+  // One participant registers a type name once: as bytes or decoded, not both.
+  if (const auto known = raw_types_.find(type.name); known != raw_types_.end() && known->second != type.raw)
+    throw std::logic_error("type " + type.name + " used both as bytes and decoded in one process");
+  raw_types_[type.name] = type.raw;
   if (!participant_->find_type(type.name).get()) {
     dds::TypeSupport support;
     static_cast<std::shared_ptr<dds::TopicDataType>&>(support) = type.make_type();

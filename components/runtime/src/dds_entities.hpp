@@ -47,6 +47,7 @@ class DdsEntities {
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+  std::map<std::string, bool> raw_types_;  // type name -> registered as bytes
 };
 
 }  // namespace conbe::rt::detail

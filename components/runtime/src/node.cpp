@@ -512,6 +512,22 @@ void Node::subscribe_json(const std::string& dds_topic, const std::string& type_
                      [type, cb = std::move(callback)](const void* sample) { cb(type->to_json(sample)); });
 }
 
+RawPublisher Node::raw_publisher(const std::string& dds_topic, const std::string& type_name, Qos qos) {
+  // make_writer takes the ROS form: "rt/x" is the absolute "/x".
+  const std::string ros_topic = dds_topic.rfind("rt/", 0) == 0 ? dds_topic.substr(2) : "/" + dds_topic;
+  return RawPublisher(make_writer(ros_topic, qos, raw_type_info(type_name)));
+}
+
+void Node::subscribe_raw(const std::string& dds_topic, const std::string& type_name, Qos qos,
+                         std::function<void(const RawMessage&)> callback) {
+  impl_->make_reader(dds_topic, qos, raw_type_info(type_name),
+                     [cb = std::move(callback)](const void* sample) { cb(*static_cast<const RawMessage*>(sample)); });
+}
+
+bool RawPublisher::publish(const RawMessage& msg) const { return detail::writer_write(*writer_, &msg); }
+int RawPublisher::matched_subscribers() const { return detail::writer_matched(*writer_); }
+const std::string& RawPublisher::topic() const { return detail::writer_topic(*writer_); }
+
 void Node::every(std::chrono::nanoseconds period, std::function<void()> callback) {
   impl_->executor_.add_timer(period, std::move(callback));
 }

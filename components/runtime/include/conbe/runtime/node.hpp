@@ -23,6 +23,7 @@
 #include "conbe/runtime/log.hpp"
 #include "conbe/runtime/parameters.hpp"
 #include "conbe/runtime/qos.hpp"
+#include "conbe/runtime/raw_message.hpp"
 #include "conbe/runtime/type_support.hpp"
 
 #include <chrono>
@@ -58,6 +59,22 @@ template <class T> class Publisher {
  private:
   friend class Node;
   explicit Publisher(std::shared_ptr<detail::WriterImpl> writer) : writer_(std::move(writer)) {}
+  std::shared_ptr<detail::WriterImpl> writer_;
+};
+
+/// Writes serialized samples (raw_message.hpp) of a type known only by its DDS name. Cheap to copy;
+/// valid while its Node lives.
+class RawPublisher {
+ public:
+  RawPublisher() = default;
+  /// Returns false if the sample could not be written (counted in diagnostics) or is not CDR.
+  bool publish(const RawMessage& msg) const;
+  [[nodiscard]] int matched_subscribers() const;
+  [[nodiscard]] const std::string& topic() const;
+
+ private:
+  friend class Node;
+  explicit RawPublisher(std::shared_ptr<detail::WriterImpl> writer) : writer_(std::move(writer)) {}
   std::shared_ptr<detail::WriterImpl> writer_;
 };
 
@@ -133,6 +150,14 @@ class Node {
   /// Subscribes to a topic of any registered type, delivering each sample as JSON (monitor tools).
   void subscribe_json(const std::string& dds_topic, const std::string& type_name, Qos qos,
                       std::function<void(const std::string& json)> callback);
+
+  /// Topics as bytes: any topic, by its DDS name ("rt/conbe/emotion") and DDS type name, as
+  /// serialized CDR, without decoding (a bridge, a recorder). One process uses a type either as
+  /// bytes or decoded, not both (std::logic_error); the heartbeat decodes diagnostic_msgs, so a
+  /// process that takes /diagnostics as bytes turns NodeOptions::heartbeat off.
+  RawPublisher raw_publisher(const std::string& dds_topic, const std::string& type_name, Qos qos);
+  void subscribe_raw(const std::string& dds_topic, const std::string& type_name, Qos qos,
+                     std::function<void(const RawMessage&)> callback);
 
   [[nodiscard]] static std::string dds_topic_name(const std::string& topic);
 

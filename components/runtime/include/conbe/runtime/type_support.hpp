@@ -38,6 +38,7 @@ struct TypeInfo {
   std::function<std::shared_ptr<eprosima::fastdds::dds::TopicDataType>()> make_type;
   std::function<std::shared_ptr<void>()> make_sample;
   std::function<std::string(const void*)> to_json;
+  bool raw = false;  // the sample is a RawMessage (raw_message.hpp), not the decoded type
 };
 
 template <class T> const TypeInfo& type_info();

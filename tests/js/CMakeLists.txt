@@ -1,0 +1,16 @@
+# JavaScript readers of what conbe serves and writes (npm test tools: Foxglove's parsers). ctest
+# installs them into build/js from package-lock.json (npm ci) before the first test that needs them.
+find_program(NODE node REQUIRED)
+find_program(NPM npm REQUIRED)
+configure_file(package.json ${CMAKE_BINARY_DIR}/js/package.json COPYONLY)
+configure_file(package-lock.json ${CMAKE_BINARY_DIR}/js/package-lock.json COPYONLY)
+add_test(NAME JsTools.NpmCi COMMAND ${NPM} ci --no-audit --no-fund --prefix ${CMAKE_BINARY_DIR}/js)
+set_tests_properties(JsTools.NpmCi PROPERTIES FIXTURES_SETUP js_tools LABELS integration TIMEOUT 300)
+
+function(conbe_add_js_test name script)
+  add_test(NAME ${name} COMMAND ${NODE} ${CMAKE_CURRENT_SOURCE_DIR}/${script} ${CMAKE_BINARY_DIR}/bin)
+  set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED js_tools LABELS integration TIMEOUT 300
+                       ENVIRONMENT NODE_PATH=${CMAKE_BINARY_DIR}/js/node_modules)
+endfunction()
+
+conbe_add_js_test(Ros2MsgSchemas.EqualRos2sDefinitionsAndParseWithFoxglove ros2msg_schemas.test.js)
