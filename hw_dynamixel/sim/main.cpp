@@ -9,7 +9,10 @@
 // JSON (atomically, every --dump-period seconds, and at exit). --fault-ratio R splits R evenly over
 // dropped replies, corrupted bytes and error bits. --rt-priority P asks for SCHED_FIFO P (best effort) so
 // the reply timing holds on a loaded machine; --spin-us N busy-waits the last N us before each reply
-// instead of sleeping (precise, costs CPU: for benchmarks). SIGINT/SIGTERM: final dump, clean exit.
+// instead of sleeping (precise, costs CPU: for benchmarks). SIGINT/SIGTERM: the servos go on answering
+// until the bus has been quiet for 0.5 s (at most 10 s), since real servos do not die with the
+// launcher: a driver stopped by the same signal (PR_SET_PDEATHSIG of a killed conbe-launch) still
+// turns their torque off. Then the final dump and a clean exit. SIGPIPE is ignored.
 #include "sim_bus.hpp"
 #include "pty.hpp"
 
@@ -27,6 +30,7 @@
 #include <fstream>
 #include <iostream>
 #include <stdexcept>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -114,6 +118,7 @@ int run(const Options& o) {
   sigprocmask(SIG_BLOCK, &mask, nullptr);
   const int sfd = signalfd(-1, &mask, SFD_CLOEXEC);
   if (sfd < 0) throw std::runtime_error(std::string("signalfd: ") + std::strerror(errno));
+  ::signal(SIGPIPE, SIG_IGN);  // stdout may be the pipe of a launcher that was killed
 
   // Wire timing needs precise wake-ups: no timer slack, and a real-time class when asked (best effort).
   prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);
@@ -140,16 +145,28 @@ int run(const Options& o) {
   auto next_dump = start + std::chrono::duration_cast<SimClock::duration>(std::chrono::duration<double>(o.dump_period_s));
   const auto spin = std::chrono::duration_cast<SimClock::duration>(std::chrono::duration<double, std::micro>(o.spin_us));
   std::vector<uint8_t> buf(4096);
-  bool running = true;
-  while (running) {
+  constexpr auto kQuietToStop = std::chrono::milliseconds(500);
+  constexpr auto kLongestLinger = std::chrono::seconds(10);
+  std::optional<SimClock::time_point> stop_requested;
+  auto last_byte = start;
+  while (true) {
     pollfd fds[2] = {{pty.master(), POLLIN, 0}, {sfd, POLLIN, 0}};
     const int r = ::poll(fds, 2, 10);
     if (r < 0 && errno != EINTR) throw std::runtime_error(std::string("poll: ") + std::strerror(errno));
-    if (fds[1].revents & POLLIN) running = false;
+    if (fds[1].revents & POLLIN) {
+      signalfd_siginfo info{};
+      [[maybe_unused]] const ssize_t got = ::read(sfd, &info, sizeof(info));  // one is pending (poll said so)
+      if (!stop_requested) stop_requested = SimClock::now();
+    }
+    if (stop_requested) {
+      const auto now = SimClock::now();
+      if (now - last_byte >= kQuietToStop || now - *stop_requested >= kLongestLinger) break;
+    }
     if (fds[0].revents & POLLIN) {
       const ssize_t n = ::read(pty.master(), buf.data(), buf.size());
       if (n > 0) {
         const auto arrival = SimClock::now();
+        last_byte = arrival;
         for (const conbe::hw::sim::Outgoing& out : bus.receive(std::span<const uint8_t>(buf.data(), static_cast<size_t>(n)), arrival)) {
           sleep_until(out.due, spin);
           if (::write(pty.master(), out.bytes.data(), out.bytes.size()) < 0 && errno != EAGAIN)

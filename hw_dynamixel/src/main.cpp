@@ -72,6 +72,12 @@ struct Hardware {
   hw::ShutdownAction shutdown_action = hw::ShutdownAction::TorqueOff;
   std::ofstream latency_csv;
 
+  // Leaving the servos safe (stop the cycle, park if configured, torque off) happens once, from the
+  // runtime's stop hook as soon as spin() returns (before the DDS teardown), from the forced exit of
+  // a stop that hangs, or from main when setup failed after activation.
+  std::timed_mutex safe_mutex;
+  bool safe_done = false;
+
   std::mutex mutex;  // guards the snapshot
   std::vector<hw::JointReading> readings;
   hw::DriverStats stats;
@@ -129,6 +135,23 @@ void cycle_loop(Hardware& h, double rate_hz, int rt_priority, const rt::Logger& 
   }
 }
 
+/// Stops the cycle, parks (if configured) and turns every servo's torque off. Logs only afterwards:
+/// the log may be a pipe whose reader is gone, and nothing here may wait for it.
+void leave_safe(Hardware& h, const rt::Logger& log) {
+  std::unique_lock lock(h.safe_mutex, std::defer_lock);
+  // A second caller (the forced exit) waits for the first, which is bounded by park_timeout_s.
+  if (!lock.try_lock_for(std::chrono::seconds(70)) || h.safe_done) return;
+  h.safe_done = true;
+  h.stop = true;
+  if (h.thread.joinable()) h.thread.join();
+  if (!h.driver || h.failed) return;
+  std::optional<bool> parked;
+  if (h.shutdown_action == hw::ShutdownAction::ParkThenTorqueOff) parked = h.driver->park(std::chrono::steady_clock::now());
+  const size_t confirmed = h.driver->deactivate();
+  if (parked) log.info(*parked ? "parked" : "park incomplete (timeout)");
+  log.info("torque off: ", confirmed, " of ", h.driver->joint_count(), " servos confirmed");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -166,6 +189,7 @@ int main(int argc, char** argv) {
     bo.max_retries = static_cast<int>(p.get_int("max_retries"));
     h.bus = std::make_unique<hw::Bus>(*h.port, bo);
     h.driver = std::make_unique<hw::Driver>(*h.bus, servos, limits, o, [] { return rt::wall_clock_ns(); });
+    node.on_stop([&h, &log] { leave_safe(h, log); });
     std::string message;
     if (const hw::StartResult r = h.driver->configure(message); r != hw::StartResult::Ok)
       throw std::runtime_error("start-up check failed on " + device + ": " + message);
@@ -316,16 +340,9 @@ int main(int argc, char** argv) {
                            static_cast<int>(p.get_int("rt_priority")), std::cref(log));
   });
 
-  // spin() has returned (signal, shutdown or error) and the Node is gone: leave the arm safe.
-  h.stop = true;
-  if (h.thread.joinable()) h.thread.join();
-  if (h.driver && !h.failed) {
-    if (h.shutdown_action == hw::ShutdownAction::ParkThenTorqueOff) {
-      log.info(h.driver->park(std::chrono::steady_clock::now()) ? "parked" : "park incomplete (timeout)");
-    }
-    const size_t confirmed = h.driver->deactivate();
-    log.info("torque off: ", confirmed, " of ", h.driver->joint_count(), " servos confirmed");
-  }
+  // The Node is gone; its stop hook has normally left the arm safe already (this covers a setup
+  // that failed after activation).
+  leave_safe(h, log);
   if (h.driver) {
     const hw::BusTotals& t = h.bus->totals();
     const hw::DriverStats s = h.driver->stats();

@@ -66,6 +66,9 @@ class Run {
     sigaddset(&mask, SIGCHLD);
     sigprocmask(SIG_BLOCK, &mask, &saved_mask_);
     signal_fd_ = signalfd(-1, &mask, SFD_CLOEXEC | SFD_NONBLOCK);
+    // Our stdout may be a pipe whose reader goes away (`conbe-launch ... | head`): losing the
+    // output must not kill the launcher in the middle of a run (children get SIG_DFL back).
+    ::signal(SIGPIPE, SIG_IGN);
 
     report_shm(clean_zombie_shm());
     while (true) {
@@ -102,7 +105,9 @@ class Run {
     if (!c.spec.params_file.empty()) argv.insert(argv.end(), {"--params", c.spec.params_file});
     argv.insert(argv.end(), c.spec.args.begin(), c.spec.args.end());
     argv.insert(argv.end(), c.spec.overrides.begin(), c.spec.overrides.end());
-    std::vector<std::string> env = {"CONBE_RUN_DIR=" + run_dir_, "CONBE_READY_FILE=" + c.spec.ready_file};
+    // CONBE_STOP_TIMEOUT_S: the runtime forces its own exit (after its stop hooks) before our SIGKILL.
+    std::vector<std::string> env = {"CONBE_RUN_DIR=" + run_dir_, "CONBE_READY_FILE=" + c.spec.ready_file,
+                                    "CONBE_STOP_TIMEOUT_S=" + std::to_string(launch_.stop_timeout_s)};
     std::error_code ignored;
     std::filesystem::remove(c.spec.ready_file, ignored);
     for (const auto& [k, v] : c.spec.env) env.push_back(k + "=" + v);
@@ -114,6 +119,7 @@ class Run {
       // The child: its own process group (a terminal's Ctrl-C reaches only the launcher, which
       // stops the components in order), and SIGTERM when the launcher dies, however it dies.
       sigprocmask(SIG_SETMASK, &saved_mask_, nullptr);
+      ::signal(SIGPIPE, SIG_DFL);
       prctl(PR_SET_PDEATHSIG, SIGTERM);
       if (getppid() != parent) _exit(127);
       setpgid(0, 0);

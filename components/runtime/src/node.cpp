@@ -13,12 +13,14 @@
 #include <algorithm>
 #include <atomic>
 #include <condition_variable>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iostream>
 #include <list>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -28,6 +30,9 @@ namespace conbe::rt {
 namespace dds = eprosima::fastdds::dds;
 
 namespace detail {
+
+/// Exit code of a process that forced itself out after its stop deadline.
+constexpr int kForcedExitCode = 3;
 
 std::string hostname() {
   char name[256] = {};
@@ -326,6 +331,10 @@ class NodeImpl {
     self_.host = hostname();
     self_.pid = static_cast<long>(getpid());
 
+    // A log line written into a closed pipe (the launcher was killed) must not kill the process
+    // before it has shut down in order: write(2) gets EPIPE instead, which the Logger ignores.
+    ::signal(SIGPIPE, SIG_IGN);
+    stop_grace_ = stop_grace_from_environment();
     if (options_.install_signal_handlers) {
       // Block the stop signals in every thread (DDS threads inherit the mask from this one), and
       // take them synchronously on a thread of our own.
@@ -342,19 +351,72 @@ class NodeImpl {
 
   ~NodeImpl() {
     executor_.stop(executor_.exit_code());
+    run_stop_hooks();  // if spin() never ran
+    // The entities first: only then can no DDS thread call a listener any more, and the listeners
+    // (owned by readers_) may go. The signal thread last, so that its stop deadline also covers a
+    // teardown that hangs.
+    dds_.reset();
+    readers_.clear();
     signal_thread_stop_ = true;
     if (signal_thread_.joinable()) signal_thread_.join();
-    readers_.clear();  // after the entities are gone (see DdsEntities' destructor), listeners may go
-    dds_.reset();
+  }
+
+  /// How long a stop may take before the process forces itself out: 80 % of the launcher's stop
+  /// timeout ($CONBE_STOP_TIMEOUT_S, which conbe-launch sets), so that the component's own safe
+  /// exit (its stop hooks) comes before the launcher's SIGKILL; 5 s without a launcher.
+  static std::chrono::milliseconds stop_grace_from_environment() {
+    double s = 5.0;
+    if (const char* env = std::getenv("CONBE_STOP_TIMEOUT_S"); env && *env) {
+      char* end = nullptr;
+      const double v = std::strtod(env, &end);
+      if (end && *end == '\0' && v > 0) s = 0.8 * v;
+    }
+    return std::chrono::milliseconds(static_cast<int64_t>(s * 1000));
   }
 
   void wait_for_signals() {
     const timespec tick{0, 100'000'000};
+    std::optional<std::chrono::steady_clock::time_point> stop_since;
     while (!signal_thread_stop_) {
       const int sig = sigtimedwait(&stop_signals_, nullptr, &tick);
-      if (sig == SIGINT || sig == SIGTERM) {
-        log_.info("received ", sig == SIGINT ? "SIGINT" : "SIGTERM", ", shutting down");
+      if ((sig == SIGINT || sig == SIGTERM) && !stop_since) {
+        // Stop first, log second: the log may be a pipe nobody reads any more.
         executor_.stop(0);
+        stop_since = std::chrono::steady_clock::now();
+        log_.info("received ", sig == SIGINT ? "SIGINT" : "SIGTERM", ", shutting down");
+      }
+      if (stop_since && std::chrono::steady_clock::now() - *stop_since > stop_grace_) force_exit();
+    }
+  }
+
+  /// The stop did not finish in time (a callback or a DDS call that does not return): run the stop
+  /// hooks (unless the spin thread already runs them) and leave without unwinding anything.
+  [[noreturn]] void force_exit() {
+    run_stop_hooks();
+    log_.error("did not stop within ", stop_grace_.count() / 1000.0,
+               " s of the signal (a callback or the DDS teardown is stuck): forcing the exit");
+    ::_exit(kForcedExitCode);
+  }
+
+  void add_stop_hook(std::function<void()> hook) {
+    std::lock_guard lock(mutex_);
+    stop_hooks_.push_back(std::move(hook));
+  }
+
+  /// Runs the stop hooks once, whoever calls first (the spin thread when spin() returns, the
+  /// destructor, or force_exit()).
+  void run_stop_hooks() {
+    if (stop_hooks_started_.exchange(true)) return;
+    std::vector<std::function<void()>> hooks;
+    {
+      std::lock_guard lock(mutex_);
+      hooks = stop_hooks_;
+    }
+    for (auto& hook : hooks) {
+      try {
+        hook();
+      } catch (const std::exception& e) {
+        log_.error("stop hook failed: ", e.what());
       }
     }
   }
@@ -411,6 +473,7 @@ class NodeImpl {
       callback_owner_ = std::thread::id();
     }
     spinning_ = false;
+    run_stop_hooks();
     return executor_.exit_code();
   }
 
@@ -483,6 +546,10 @@ class NodeImpl {
   std::vector<std::unique_ptr<ReaderEntry>> readers_;
   std::unique_ptr<DdsEntities> dds_;  // declared last: destroyed first, before listeners
 
+  std::vector<std::function<void()>> stop_hooks_;  // guarded by mutex_
+  std::atomic<bool> stop_hooks_started_{false};
+  std::chrono::milliseconds stop_grace_{5000};
+
   sigset_t stop_signals_{};
   std::atomic<bool> signal_thread_stop_{false};
   std::thread signal_thread_;
@@ -543,6 +610,7 @@ void Node::set_value(const std::string& key, double value) {
 }
 
 int Node::spin() { return impl_->spin(); }
+void Node::on_stop(std::function<void()> hook) { impl_->add_stop_hook(std::move(hook)); }
 void Node::shutdown(int exit_code) { impl_->executor_.stop(exit_code); }
 bool Node::ok() const { return !impl_->executor_.stopped(); }
 

@@ -16,3 +16,20 @@ if(TARGET conbe_motion_params)
     add_dependencies(robot_replay_tests datasets)
   endif()
 endif()
+
+# The whole robot under faults (issue 13): SIGKILL of the launcher leaves no servo with torque on.
+if(TARGET conbe_motion_params)
+  conbe_add_gtest(robot_fault_tests
+    SOURCES robot_faults_test.cpp
+    LIBS conbe_test_support nlohmann_json::nlohmann_json
+    LABELS replay)
+  foreach(exe conbe-launch conbe-dxl-sim conbe-hw-dynamixel conbe-eyes conbe-motion conbe-behavior conbe-emotion
+              conbe-cognition conbe-motivation conbe-dopamine conbe-replay)
+    if(TARGET ${exe})
+      add_dependencies(robot_fault_tests ${exe})
+    endif()
+  endforeach()
+  if(TARGET datasets)
+    add_dependencies(robot_fault_tests datasets)
+  endif()
+endif()

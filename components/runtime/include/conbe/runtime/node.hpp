@@ -15,7 +15,9 @@
 // One participant per process. Callbacks (subscriptions and timers) run one at a time, in arrival
 // order per topic, while spin() runs, so component code needs no locks. (A subscription's callback
 // may run on the DDS thread that received the sample, to save a thread hop; never two at once.)
-// SIGINT/SIGTERM end spin(); the destructor deletes every DDS entity.
+// SIGINT/SIGTERM end spin(); the destructor deletes every DDS entity. A process that has not exited
+// within 80 % of $CONBE_STOP_TIMEOUT_S (5 s without it) of the signal, whatever its threads do, runs
+// its stop hooks and leaves with _exit(3). SIGPIPE is ignored: a log into a closed pipe is not fatal.
 
 #include "conbe/runtime/dds_config.hpp"
 #include "conbe/runtime/log.hpp"
@@ -107,6 +109,11 @@ class Node {
   /// Runs callbacks until shutdown() or SIGINT/SIGTERM. Returns the exit code given to shutdown().
   int spin();
   void shutdown(int exit_code = 0);
+  /// Runs `hook` once when the component stops: on the spin thread as soon as spin() returns
+  /// (before any DDS entity is deleted, so it does not depend on the teardown), or, when the stop
+  /// hangs past its deadline, on the signal thread just before the forced exit. For what must
+  /// happen whatever else fails (hw_dynamixel: torque off). It must not call into DDS.
+  void on_stop(std::function<void()> hook);
   [[nodiscard]] bool ok() const;
 
   /// Waits (wall clock) until every listed topic has at least one remote publisher and one remote
