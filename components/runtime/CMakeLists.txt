@@ -1,5 +1,5 @@
 # Configuration reading and logging alone (no DDS), for pure libraries and tools that take YAML.
-add_library(conbe_config STATIC src/config.cpp src/log.cpp)
+add_library(conbe_config STATIC src/config.cpp src/log.cpp src/throttled_log.cpp)
 target_include_directories(conbe_config PUBLIC include)
 target_link_libraries(conbe_config PUBLIC yaml-cpp)
 

@@ -3,6 +3,7 @@
 add_library(conbe_vision STATIC
   src/annotate.cpp
   src/blob_labeler.cpp
+  src/bounded_image.cpp
   src/color_segmenter.cpp
   src/feature_extractor.cpp
   src/features_json.cpp

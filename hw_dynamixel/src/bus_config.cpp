@@ -62,6 +62,8 @@ std::map<std::string, JointLimits> parse_joint_limits(const rt::ConfigNode& list
   std::map<std::string, JointLimits> out;
   for (const rt::ConfigNode& j : list.elements()) {
     if (!j.is_map()) j.fail("expected a map {name, min_rad, max_rad, max_velocity_rad_s, home_rad}");
+    // The same keys conbe-motion accepts: a misspelt limit (max_rads) must not be ignored here either.
+    j.expect_only({"name", "min_rad", "max_rad", "max_velocity_rad_s", "home_rad"});
     const std::string name = j.get<std::string>("name");
     JointLimits l;
     l.min_rad = j.get<double>("min_rad");
@@ -76,7 +78,9 @@ std::map<std::string, JointLimits> parse_joint_limits(const rt::ConfigNode& list
 }
 
 std::map<std::string, JointLimits> load_joint_limits(const std::string& file) {
-  return parse_joint_limits(rt::ConfigNode::load_file(file).child("joints"));
+  const rt::ConfigNode root = rt::ConfigNode::load_file(file);
+  root.expect_only({"joints"});
+  return parse_joint_limits(root.child("joints"));
 }
 
 }  // namespace conbe::hw

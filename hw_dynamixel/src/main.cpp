@@ -16,6 +16,7 @@
 #include "conbe/hw_dynamixel/serial_port.hpp"
 #include "conbe/hw_dynamixel/wire_timing.hpp"
 #include "conbe/runtime/node.hpp"
+#include "conbe/runtime/throttled_log.hpp"
 #include "conbe/runtime/time.hpp"
 
 #include <pthread.h>
@@ -209,9 +210,10 @@ int main(int argc, char** argv) {
     }
 
     // Targets.
+    auto refused = std::make_shared<rt::ThrottledLog>(node.log());
     for (const char* topic : {"joint_targets/arm", "joint_targets/head"}) {
       node.subscribe<conbe_msgs::msg::JointTargets>(
-          topic, rt::Qos::Command, [&h, &node, topic = std::string(topic)](const conbe_msgs::msg::JointTargets& m) {
+          topic, rt::Qos::Command, [&h, refused, topic = std::string(topic)](const conbe_msgs::msg::JointTargets& m) {
             hw::TargetCommand c;
             c.names.assign(m.name().begin(), m.name().end());
             c.position_rad = m.position_rad();
@@ -220,7 +222,9 @@ int main(int argc, char** argv) {
             c.frame_seq = m.frame().seq();
             c.source_publish_time_ns = m.frame().source_publish_time_ns();
             const hw::TargetResult r = h.driver->set_targets(c, std::chrono::steady_clock::now());
-            if (!hw::accepted(r)) node.log().warn(topic, " frame ", c.frame_seq, ": ", hw::to_string(r));
+            // Rate-limited with a count: a publisher flooding NaN targets must not flood the log.
+            if (!hw::accepted(r))
+              refused->warn(topic + hw::to_string(r), topic + " frame " + std::to_string(c.frame_seq) + ": " + hw::to_string(r));
           });
     }
 

@@ -1,6 +1,5 @@
 #include "conbe/dataset/frame_source.hpp"
 
-#include <opencv2/imgcodecs.hpp>
 
 #include <cstdio>
 #include <filesystem>
@@ -32,8 +31,8 @@ const char* to_string(FrameStatus status) {
   return "?";
 }
 
-FrameSource::FrameSource(const Manifest& manifest, const CameraStream& stream)
-    : stream_(stream), path_(manifest.path_of(stream.source)) {
+FrameSource::FrameSource(const Manifest& manifest, const CameraStream& stream, int64_t max_pixels)
+    : stream_(stream), path_(manifest.path_of(stream.source)), max_pixels_(max_pixels) {
   if (stream_.kind() == SourceKind::ImageSequence) {
     // The pattern must hold exactly one integer conversion such as %05d.
     const auto first = path_.find('%');
@@ -61,6 +60,11 @@ void FrameSource::open() {
   capture_.release();
   if (!capture_.open(path_) || !capture_.isOpened())
     throw std::runtime_error("camera '" + stream_.name + "': cannot open video '" + path_ + "' (unreadable or not a video)");
+  const auto w = static_cast<int64_t>(capture_.get(cv::CAP_PROP_FRAME_WIDTH));
+  const auto h = static_cast<int64_t>(capture_.get(cv::CAP_PROP_FRAME_HEIGHT));
+  if (w > 0 && h > 0 && w * h > max_pixels_)
+    throw std::runtime_error("camera '" + stream_.name + "': video '" + path_ + "' has " + std::to_string(w) + "x" +
+                             std::to_string(h) + " pixel frames, above the limit of " + std::to_string(max_pixels_));
 }
 
 void FrameSource::rewind() { open(); }
@@ -69,25 +73,40 @@ FrameStatus FrameSource::next(cv::Mat& bgr, uint64_t& seq) {
   if (stream_.frames >= 0 && next_seq_ >= static_cast<uint64_t>(stream_.frames)) return FrameStatus::End;
   seq = next_seq_;
   FrameStatus status = FrameStatus::Ok;
+  last_problem_.clear();
+  std::string where = path_;
   if (stream_.kind() == SourceKind::ImageSequence) {
     const std::string file = sequence_file(path_, seq);
+    where = file;
     if (!std::filesystem::exists(file)) {
       if (stream_.frames < 0) return FrameStatus::End;  // unknown length: the first gap ends it
       status = FrameStatus::Missing;
+      last_problem_ = file + ": no such file";
     } else {
-      bgr = cv::imread(file, cv::IMREAD_COLOR);
-      if (bgr.empty()) status = FrameStatus::Corrupt;
+      conbe::vision::BoundedImage image = conbe::vision::read_bounded_image(file, max_pixels_);
+      bgr = std::move(image.bgr);
+      if (image.status != conbe::vision::ImageReadStatus::Ok) {
+        status = FrameStatus::Corrupt;
+        last_problem_ = file + ": " + image.problem;
+      }
     }
   } else {
     if (!capture_.read(bgr) || bgr.empty()) {
       if (stream_.frames < 0) return FrameStatus::End;
       status = FrameStatus::Missing;  // the video is shorter than the manifest says
+      last_problem_ = path_ + ": frame " + std::to_string(seq) + " does not decode";
     }
   }
-  if (status == FrameStatus::Ok && bgr.type() != CV_8UC3) status = FrameStatus::Corrupt;
-  if (status == FrameStatus::Ok && stream_.width_px > 0 &&
-      (bgr.cols != stream_.width_px || bgr.rows != stream_.height_px))
+  if (status == FrameStatus::Ok && bgr.type() != CV_8UC3) {
     status = FrameStatus::Corrupt;
+    last_problem_ = where + ": not an 8-bit colour image";
+  }
+  if (status == FrameStatus::Ok && stream_.width_px > 0 &&
+      (bgr.cols != stream_.width_px || bgr.rows != stream_.height_px)) {
+    status = FrameStatus::Corrupt;
+    last_problem_ = where + ": " + std::to_string(bgr.cols) + "x" + std::to_string(bgr.rows) + " pixels, the manifest says " +
+                    std::to_string(stream_.width_px) + "x" + std::to_string(stream_.height_px);
+  }
   ++next_seq_;
   return status;
 }

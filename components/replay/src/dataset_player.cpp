@@ -8,7 +8,7 @@ namespace conbe::replay {
 using conbe::dataset::FrameStatus;
 
 DatasetPlayer::DatasetPlayer(const conbe::dataset::Manifest& manifest, const std::vector<std::string>& cameras,
-                             const conbe::vision::VisionConfig& vision, bool loop)
+                             const conbe::vision::VisionConfig& vision, bool loop, int64_t max_pixels)
     : loop_(loop) {
   for (const auto& name : cameras) {
     const bool known = std::any_of(manifest.cameras.begin(), manifest.cameras.end(), [&](const auto& c) { return c.name == name; });
@@ -17,7 +17,7 @@ DatasetPlayer::DatasetPlayer(const conbe::dataset::Manifest& manifest, const std
   for (const auto& c : manifest.cameras) {
     if (!cameras.empty() && std::find(cameras.begin(), cameras.end(), c.name) == cameras.end()) continue;
     Stream s;
-    s.source = std::make_unique<conbe::dataset::FrameSource>(manifest, c);
+    s.source = std::make_unique<conbe::dataset::FrameSource>(manifest, c, max_pixels);
     s.processor = std::make_unique<conbe::vision::CameraFrameProcessor>(c.name, c.frame_id, vision);
     streams_.push_back(std::move(s));
     if (frames_per_pass_ >= 0) frames_per_pass_ = c.frames >= 0 ? frames_per_pass_ + c.frames : -1;
@@ -40,6 +40,7 @@ void DatasetPlayer::fill(Stream& s, std::size_t index) {
   ++s.frames_seen;
   f.seq = seq + s.seq_offset;
   f.stamp_ns = s.source->stream().stamp_ns(seq) + stamp_offset_ns_;
+  f.problem = s.source->last_problem();
   s.pending = std::move(f);
 }
 

@@ -23,6 +23,7 @@ struct PlayedFrame {
   uint64_t seq = 0;
   int64_t stamp_ns = 0;
   conbe_msgs::msg::Features features;  // filled when status is Ok
+  std::string problem;                 // file and reason when missing or corrupt
 };
 
 class DatasetPlayer {
@@ -30,7 +31,8 @@ class DatasetPlayer {
   /// Opens every camera of `manifest` named in `cameras` (all when empty). Throws
   /// std::runtime_error on an unreadable source, a camera not in the dataset, or an empty dataset.
   DatasetPlayer(const conbe::dataset::Manifest& manifest, const std::vector<std::string>& cameras,
-                const conbe::vision::VisionConfig& vision, bool loop);
+                const conbe::vision::VisionConfig& vision, bool loop,
+                int64_t max_pixels = conbe::vision::kDefaultMaxImagePixels);
 
   /// The stamp of the next frame, nullopt at the end.
   [[nodiscard]] std::optional<int64_t> peek_stamp_ns();

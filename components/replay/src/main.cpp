@@ -9,6 +9,7 @@
 
 #include "conbe/dataset/manifest.hpp"
 #include "conbe/runtime/node.hpp"
+#include "conbe/runtime/throttled_log.hpp"
 #include "conbe/runtime/time.hpp"
 #include "conbe/vision/vision_config_yaml.hpp"
 #include "dataset_player.hpp"
@@ -48,6 +49,8 @@ struct Replay {
   bool progress = false;
   Clock::time_point last_progress;
   bool pumping = false;
+  std::string dataset_name;
+  std::unique_ptr<conbe::rt::ThrottledLog> skipped_log;  // one line per second per camera and kind, with counts
 
   void report_counts() {
     node->set_value("published_frames", static_cast<double>(published));
@@ -82,7 +85,17 @@ struct Replay {
     pumping = true;
     while (node->ok()) {
       const auto stamp = player->peek_stamp_ns();
-      if (!stamp) {
+      if (!stamp || (published == 0 && player->loops() > 0)) {
+        if (published == 0) {
+          // Not one frame could be played (docs/dataset.md: a dataset with no frame is an error).
+          skipped_log->flush();
+          node->log().error("dataset ", dataset_name, ": none of its frames could be played (",
+                            player->missing(), " missing, ", player->corrupt(), " corrupt)");
+          report_counts();
+          finished_publishing = true;
+          node->shutdown(1);
+          break;
+        }
         finished_publishing = true;
         end_deadline = Clock::now() + std::chrono::milliseconds(static_cast<int64_t>(end_timeout_s * 1000));
         report_counts();
@@ -94,8 +107,10 @@ struct Replay {
       auto frame = player->next();
       if (!frame) continue;
       if (frame->status != conbe::dataset::FrameStatus::Ok) {
-        node->log().warn("camera ", player->camera(frame->camera).name, ": frame ", frame->seq, " ",
-                         conbe::dataset::to_string(frame->status), ", skipped");
+        const std::string& camera = player->camera(frame->camera).name;
+        const std::string kind = conbe::dataset::to_string(frame->status);
+        skipped_log->warn(camera + kind, "camera " + camera + ": frame " + std::to_string(frame->seq) + " " + kind +
+                                             " (" + frame->problem + "), skipped");
         report_counts();
         continue;
       }
@@ -115,6 +130,7 @@ struct Replay {
     const bool drained = !has_terminal || !lockstep_index || window.drained();
     if (drained) {
       show_progress(true);
+      skipped_log->flush();
       node->log().info("done: ", published, " frames published, ", player->missing(), " missing, ", player->corrupt(),
                        " corrupt");
       node->shutdown(0);
@@ -159,7 +175,9 @@ int main(int argc, char** argv) {
               "after discovery shows the graph, time for the other participants' endpoints to match each other")
       .number("wait_timeout_s", 20.0, 0.0, 600.0, "s", "how long to wait for the graph (lockstep fails after it)")
       .number("end_timeout_s", 10.0, 0.0, 600.0, "s", "how long to wait for the last frame to come out")
-      .flag("progress", true, "a progress line on stderr when it is a terminal");
+      .flag("progress", true, "a progress line on stderr when it is a terminal")
+      .integer("max_image_pixels", conbe::vision::kDefaultMaxImagePixels, 1, int64_t{1} << 31, "px",
+               "a frame whose file announces more pixels is corrupt and not decoded");
   return conbe::rt::run_component("replay", params, argc, argv, [](conbe::rt::Node& node) {
     const auto& p = node.params();
     auto r = std::make_shared<Replay>();
@@ -173,7 +191,10 @@ int main(int argc, char** argv) {
     const auto manifest = conbe::dataset::load_manifest(p.resolve_path(p.get_string("dataset")));
     const std::string vision_file = p.get_string("vision_config");
     const auto vision = conbe::vision::load_vision_config_file(vision_file.empty() ? "" : p.resolve_path(vision_file));
-    r->player = std::make_unique<conbe::replay::DatasetPlayer>(manifest, p.get_strings("cameras"), vision, p.get_bool("loop"));
+    r->player = std::make_unique<conbe::replay::DatasetPlayer>(manifest, p.get_strings("cameras"), vision, p.get_bool("loop"),
+                                                               p.get_int("max_image_pixels"));
+    r->dataset_name = "'" + manifest.name + "' (" + manifest.folder + ")";
+    r->skipped_log = std::make_unique<conbe::rt::ThrottledLog>(node.log());
 
     std::vector<std::string> graph;
     for (std::size_t i = 0; i < r->player->camera_count(); ++i) {

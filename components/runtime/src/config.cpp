@@ -1,6 +1,8 @@
 #include "conbe/runtime/config.hpp"
 
 #include <cmath>
+#include <filesystem>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -41,6 +43,29 @@ template <class T> bool convert_scalar(const YAML::Node& node, T& out) {
   }
 }
 
+/// YAML forbids a key twice in one map, but yaml-cpp keeps both and lookups see only one: refuse it,
+/// naming both lines (a second `alpha:` that silently loses is a wrong experiment).
+void check_duplicate_keys(const YAML::Node& node, const std::string& file, const std::string& path) {
+  if (node.IsSequence()) {
+    for (size_t i = 0; i < node.size(); ++i) check_duplicate_keys(node[i], file, path + "[" + std::to_string(i) + "]");
+  } else if (node.IsMap()) {
+    std::map<std::string, int> first_line;
+    for (const auto& kv : node) {
+      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string();
+      const std::string child = path.empty() ? key : path + "." + key;
+      if (kv.first.IsScalar()) {
+        const int line = kv.first.Mark().line + 1;
+        if (auto [it, inserted] = first_line.emplace(key, line); !inserted) {
+          std::ostringstream msg;
+          msg << file << ":" << line << ": key '" << child << "': duplicate key (first at line " << it->second << ")";
+          throw ConfigError(msg.str());
+        }
+      }
+      check_duplicate_keys(kv.second, file, child);
+    }
+  }
+}
+
 }  // namespace
 
 ConfigNode::ConfigNode(YAML::Node node, std::string file, std::string key_path)
@@ -48,7 +73,11 @@ ConfigNode::ConfigNode(YAML::Node node, std::string file, std::string key_path)
 
 ConfigNode ConfigNode::load_file(const std::string& path) {
   try {
-    return ConfigNode(YAML::LoadFile(path), path);
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) throw ConfigError(path + ": is a folder, not a YAML file");
+    const YAML::Node root = YAML::LoadFile(path);
+    check_duplicate_keys(root, path, "");
+    return ConfigNode(root, path);
   } catch (const YAML::BadFile&) {
     throw ConfigError(path + ": cannot open the file");
   } catch (const YAML::ParserException& e) {
@@ -60,7 +89,9 @@ ConfigNode ConfigNode::load_file(const std::string& path) {
 
 ConfigNode ConfigNode::load_string(const std::string& text, const std::string& origin) {
   try {
-    return ConfigNode(YAML::Load(text), origin);
+    const YAML::Node root = YAML::Load(text);
+    check_duplicate_keys(root, origin, "");
+    return ConfigNode(root, origin);
   } catch (const YAML::ParserException& e) {
     std::ostringstream msg;
     msg << origin << ":" << e.mark.line + 1 << ": YAML syntax error: " << e.msg;

@@ -5,6 +5,7 @@
 
 #include "conbe/runtime/config.hpp"
 #include "conbe/vision/annotate.hpp"
+#include "conbe/vision/bounded_image.hpp"
 #include "conbe/vision/feature_extractor.hpp"
 #include "conbe/vision/features_json.hpp"
 #include "conbe/vision/vision_config_yaml.hpp"
@@ -61,9 +62,11 @@ int main(int argc, char** argv) {
   conbe::vision::FeatureExtractor extractor(config);
   int failures = 0;
   for (const std::string& path : images) {
-    const cv::Mat image = cv::imread(path, cv::IMREAD_COLOR);
-    if (image.empty()) {
-      std::cerr << "conbe-vision: cannot read image '" << path << "'\n";
+    // Bounded: a small file may announce a huge image (see bounded_image.hpp).
+    conbe::vision::BoundedImage bounded = conbe::vision::read_bounded_image(path);
+    const cv::Mat image = std::move(bounded.bgr);
+    if (bounded.status != conbe::vision::ImageReadStatus::Ok) {
+      std::cerr << "conbe-vision: cannot read image '" << path << "': " << bounded.problem << "\n";
       ++failures;
       extractor.reset();
       continue;

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -89,6 +90,27 @@ TEST(ReplayBadInput, EmptyDatasetsExitNonZero) {
   r = replay({"dataset:=" + dir.path()});
   EXPECT_EQ(r.code, 1) << r.output;
   EXPECT_NE(r.output.find("empty: no frames"), std::string::npos) << r.output;
+}
+
+TEST(ReplayBadInput, ADatasetWhoseFramesAreAllCorruptExitsNonZero) {
+  // Issue 13: it exited 0; docs/dataset.md calls a dataset with no frame an error. The per-frame
+  // warnings are rate-limited (a line per camera and kind per second, with a count).
+  conbe::testing::TempDir dir;
+  const auto ds = make_png_dataset(dir, 1.0);
+  int frames = 0;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(ds))
+    if (e.path().extension() == ".png") {
+      std::ofstream(e.path()) << "garbage";
+      ++frames;
+    }
+  ASSERT_GT(frames, 20);
+  const auto rt = replay({"dataset:=" + ds, "mode:=realtime"});
+  EXPECT_EQ(rt.code, 1) << rt.output;
+  EXPECT_NE(rt.output.find("none of its frames could be played (0 missing, " + std::to_string(frames) + " corrupt)"),
+            std::string::npos)
+      << rt.output;
+  EXPECT_NE(rt.output.find(ds), std::string::npos) << rt.output;
+  EXPECT_LT(std::count(rt.output.begin(), rt.output.end(), '\n'), frames) << rt.output;
 }
 
 TEST(ReplayBadInput, MalformedManifestNamesFileLineAndKey) {

@@ -49,3 +49,16 @@ TEST(HwBusConfig, ErrorsNameFileLineAndKey) {
             "hw.yaml:2: key 'servos[0].torque_limit_ratio': expected a number in [0, 1], got '2'");
   EXPECT_NE(error_of("servos: []\n").find("expected a non-empty list"), std::string::npos);
 }
+
+TEST(HwBusConfig, AnUnknownKeyInJointsYamlIsRefused) {
+  // Issue 13: a misspelt limit (max_rads) was ignored by the hardware (motion refuses it too).
+  try {
+    static_cast<void>(parse_joint_limits(conbe::rt::ConfigNode::load_string(
+        "joints:\n  - {name: a, min_rad: -1, max_rad: 1, max_velocity_rad_s: 1}\n"
+        "  - {name: b, min_rad: -1, max_rads: 1, max_rad: 1, max_velocity_rad_s: 1}\n",
+        "joints.yaml").child("joints")));
+    FAIL() << "no error";
+  } catch (const conbe::rt::ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("joints.yaml:3: key 'joints[1].max_rads': unknown key", 0), 0u) << e.what();
+  }
+}

@@ -6,9 +6,11 @@
 #include "conbe/dataset/scene_renderer.hpp"
 #include "conbe/runtime/config.hpp"
 #include "conbe/testing/temp_dir.hpp"
+#include "conbe/vision/bounded_image.hpp"
 #include "conbe/vision/feature_extractor.hpp"
 
 #include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
 
 #include <filesystem>
 #include <fstream>
@@ -107,6 +109,59 @@ TEST(FrameSource, MissingAndCorruptFramesAreToldApart) {
   src.rewind();
   EXPECT_EQ(src.next(img, seq), FrameStatus::Ok);
   EXPECT_EQ(seq, 0u);
+}
+
+/// A PNG of 4x4 pixels whose header announces width x height (a decompression bomb, 1 KB on disk).
+std::vector<uchar> png_announcing(uint32_t width, uint32_t height) {
+  std::vector<uchar> png;
+  cv::imencode(".png", cv::Mat(4, 4, CV_8UC3, cv::Scalar(1, 2, 3)), png);
+  for (int i = 0; i < 4; ++i) {
+    png[16 + i] = static_cast<uchar>(width >> (24 - 8 * i));
+    png[20 + i] = static_cast<uchar>(height >> (24 - 8 * i));
+  }
+  return png;
+}
+
+TEST(BoundedImage, SizesComeFromTheHeaderAndAHugeImageIsNotDecoded) {
+  conbe::testing::TempDir dir;
+  const cv::Mat img(5, 7, CV_8UC3, cv::Scalar(10, 20, 30));
+  for (const char* ext : {".png", ".jpg", ".bmp", ".ppm"}) {
+    const std::string f = dir.file(std::string("img") + ext);
+    ASSERT_TRUE(cv::imwrite(f, img));
+    const auto size = conbe::vision::read_image_size(f);
+    ASSERT_TRUE(size) << ext;
+    EXPECT_EQ(size->width_px, 7) << ext;
+    EXPECT_EQ(size->height_px, 5) << ext;
+    const auto read = conbe::vision::read_bounded_image(f, 35);
+    EXPECT_EQ(read.status, conbe::vision::ImageReadStatus::Ok) << ext;
+    EXPECT_EQ(conbe::vision::read_bounded_image(f, 34).status, conbe::vision::ImageReadStatus::TooLarge) << ext;
+  }
+  const auto bomb = png_announcing(20000, 20000);
+  const std::string f = dir.file("bomb.png");
+  std::ofstream(f, std::ios::binary).write(reinterpret_cast<const char*>(bomb.data()), static_cast<std::streamsize>(bomb.size()));
+  const auto read = conbe::vision::read_bounded_image(f);
+  EXPECT_EQ(read.status, conbe::vision::ImageReadStatus::TooLarge);
+  EXPECT_TRUE(read.bgr.empty());
+  EXPECT_NE(read.problem.find("20000x20000 pixels, above the limit of 16777216"), std::string::npos) << read.problem;
+}
+
+TEST(FrameSource, AFrameAboveThePixelLimitIsCorruptAndNamesTheFile) {
+  conbe::testing::TempDir dir;
+  const std::string ds = dir.file("ds");
+  ASSERT_EQ(generate_dataset(short_scenario(1, 4.0 / 30.0), ds, "t", FrameFormat::Png), 4);
+  const auto bomb = png_announcing(20000, 20000);
+  std::ofstream(ds + "/hand/00001.png", std::ios::binary)
+      .write(reinterpret_cast<const char*>(bomb.data()), static_cast<std::streamsize>(bomb.size()));
+  const Manifest m = load_manifest(ds);
+  FrameSource src(m, m.cameras[1]);
+  cv::Mat img;
+  uint64_t seq = 0;
+  EXPECT_EQ(src.next(img, seq), FrameStatus::Ok);
+  EXPECT_EQ(src.next(img, seq), FrameStatus::Corrupt);
+  EXPECT_NE(src.last_problem().find("hand/00001.png: 20000x20000 pixels, above the limit"), std::string::npos)
+      << src.last_problem();
+  EXPECT_EQ(src.next(img, seq), FrameStatus::Ok);
+  EXPECT_TRUE(src.last_problem().empty());
 }
 
 TEST(FrameSource, UnreadableVideoIsAClearError) {

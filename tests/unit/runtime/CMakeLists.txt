@@ -1,4 +1,4 @@
 conbe_add_gtest(runtime_unit_tests
-  SOURCES parameters_test.cpp dds_config_test.cpp time_test.cpp period_stats_test.cpp
+  SOURCES parameters_test.cpp dds_config_test.cpp time_test.cpp period_stats_test.cpp throttled_log_test.cpp
   LIBS conbe_runtime conbe_monitor_lib conbe_test_support
   LABELS unit)

@@ -129,3 +129,35 @@ TEST(ConfigNode, RejectsNonFiniteNumbers) {
   EXPECT_THROW(static_cast<void>(root.get<double>("x")), ConfigError);
   EXPECT_THROW(static_cast<void>(root.get<double>("y")), ConfigError);
 }
+
+TEST(ConfigNode, ADuplicateKeyIsRefusedNamingBothLines) {
+  // Issue 13: a second `omega_n:` was silently accepted (and one of the two values lost).
+  try {
+    static_cast<void>(ConfigNode::load_string("omega_n: 2.0\ndepth: 4\nomega_n: 3.0\n", "motivation.yaml"));
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("motivation.yaml:3: key 'omega_n': duplicate key (first at line 1)"));
+  }
+  // Nested, in a list, in a params file loaded by Parameters.
+  conbe::testing::TempDir dir;
+  const std::string file = dir.write("p.yaml", "servos:\n  - {joint: a, id: 1, id: 2}\n");
+  try {
+    static_cast<void>(ConfigNode::load_file(file));
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("p.yaml:2: key 'servos[0].id': duplicate key (first at line 2)"));
+  }
+  Parameters p = declared();
+  const std::string params = dir.write("m.yaml", "dataset: d\ndepth: 4\ndepth: 5\n");
+  EXPECT_THROW(p.load(params, {}), ConfigError);
+}
+
+TEST(ConfigNode, AFolderIsNotAYamlFile) {
+  conbe::testing::TempDir dir;
+  try {
+    static_cast<void>(ConfigNode::load_file(dir.path()));
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr(dir.path() + ": is a folder, not a YAML file"));
+  }
+}

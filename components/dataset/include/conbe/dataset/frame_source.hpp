@@ -4,6 +4,7 @@
 // does not decode, a frame of the wrong size).
 
 #include "conbe/dataset/manifest.hpp"
+#include "conbe/vision/bounded_image.hpp"
 
 #include <opencv2/core.hpp>
 #include <opencv2/videoio.hpp>
@@ -21,8 +22,10 @@ enum class FrameStatus { Ok, Missing, Corrupt, End };
 class FrameSource {
  public:
   /// Opens the stream's source. Throws std::runtime_error with the path when a video cannot be
-  /// opened, or an image sequence has no frame at all.
-  FrameSource(const Manifest& manifest, const CameraStream& stream);
+  /// opened (or its frames have more than `max_pixels` pixels), or an image sequence has no frame
+  /// at all. An image whose header announces more than `max_pixels` is corrupt, and not decoded.
+  FrameSource(const Manifest& manifest, const CameraStream& stream,
+              int64_t max_pixels = conbe::vision::kDefaultMaxImagePixels);
 
   /// Reads the next frame into `bgr`; `seq` becomes its sequence number. Missing and Corrupt frames
   /// still advance seq (they are counted, then skipped by the caller).
@@ -31,6 +34,8 @@ class FrameSource {
   void rewind();
 
   [[nodiscard]] const CameraStream& stream() const { return stream_; }
+  /// Why the last frame was missing or corrupt ("" after a good one): the file and the reason.
+  [[nodiscard]] const std::string& last_problem() const { return last_problem_; }
 
  private:
   void open();
@@ -38,6 +43,8 @@ class FrameSource {
   std::string path_;  // the video, or the printf pattern of the sequence
   cv::VideoCapture capture_;
   uint64_t next_seq_ = 0;
+  int64_t max_pixels_;
+  std::string last_problem_;
 };
 
 }  // namespace conbe::dataset
