@@ -120,6 +120,12 @@ TxResult Bus::transact(uint8_t id, const Bytes& packet, size_t reply_params, Rep
         retry = true;
         break;
       }
+      // Our own request read back as its reply: an instruction byte taken for an error byte, its
+      // parameters for data (an echoing port reads "model number 512" for READ 0, 2).
+      last_reply_was_echo_ = !options_.echo && packet.size() == frame.params.size() + kStatusOverheadBytes &&
+                             packet[4] == frame.code &&
+                             std::equal(frame.params.begin(), frame.params.end(), packet.begin() + 5);
+      if (last_reply_was_echo_) ++totals_.echoed_requests;
       info.counters.last_error = frame.code;
       if (frame.code != 0) {
         ++info.counters.error_replies;

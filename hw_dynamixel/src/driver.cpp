@@ -4,6 +4,7 @@
 #include "conbe/hw_dynamixel/wire_timing.hpp"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <sstream>
 #include <thread>
@@ -128,6 +129,12 @@ StartResult Driver::configure(std::string& message) {
     if (bus_.read(c.id, reg::kModelNumber.address, 2, reply) != TxResult::Ok) {
       message = who(c) + ": cannot read its model number";
       return StartResult::NoReply;
+    }
+    if (bus_.last_reply_was_echo()) {
+      message = who(c) + ": the reply to READ (model number) is our own request, byte for byte: the port echoes "
+                "what it is sent (a half-duplex adapter without echo cancellation: set echo: true; or a loopback "
+                "or a terminal, not a Dynamixel bus)";
+      return StartResult::BusError;
     }
     const uint16_t model = make_word(reply.params[0], reply.params[1]);
     if (model != c.model->model_number) {
@@ -272,13 +279,18 @@ TargetResult Driver::set_targets(const TargetCommand& cmd, Clock::time_point /*n
     std::lock_guard lock(mutex_);
     for (const auto& [index, g] : goals) pending_[index] = Pending{true, g};
     // A frame counts once, with the first goals derived from it: motion resends its latest targets
-    // (with their frame) at a minimum rate, and those resends are not a new frame's latency.
-    const int64_t frame_key = cmd.source_publish_time_ns;
-    if (std::find(recent_frames_.begin(), recent_frames_.end(), frame_key) == recent_frames_.end()) {
-      recent_frames_.push_back(frame_key);
-      if (recent_frames_.size() > kRecentFrames) recent_frames_.pop_front();
-      pending_latency_.push_back(LatencySample{cmd.frame_seq, cmd.source_publish_time_ns, 0});
+    // (with their frame) at a minimum rate, and those resends are not a new frame's latency. Frames
+    // are published in time order, so "new" is "newer than any frame counted for these joints" (a
+    // window of recent frames counted a resend again once enough other frames had passed).
+    if (newest_counted_frame_ns_.size() != joints_.size()) newest_counted_frame_ns_.assign(joints_.size(), INT64_MIN);
+    bool new_frame = false;
+    for (const auto& [index, g] : goals) {
+      if (cmd.source_publish_time_ns > newest_counted_frame_ns_[index]) {
+        newest_counted_frame_ns_[index] = cmd.source_publish_time_ns;
+        new_frame = true;
+      }
     }
+    if (new_frame) pending_latency_.push_back(LatencySample{cmd.frame_seq, cmd.source_publish_time_ns, 0});
     ++targets_accepted_;
     if (clamped) ++targets_clamped_;
   }

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <limits>
 #include <thread>
@@ -66,6 +68,39 @@ TargetCommand cmd(std::vector<std::string> names, std::vector<double> pos, uint6
 const ServoModel& dx() { return *find_model("DX-117"); }
 
 }  // namespace
+
+/// A port that returns every byte it is sent (a loopback, a terminal, a half-duplex adapter without
+/// echo cancellation) and nothing else.
+class EchoTransport final : public Transport {
+ public:
+  IoResult write_all(std::span<const uint8_t> bytes, Clock::time_point) override {
+    pending_.insert(pending_.end(), bytes.begin(), bytes.end());
+    return IoResult::Ok;
+  }
+  IoResult read_some(std::span<uint8_t> buffer, size_t& received, Clock::time_point) override {
+    received = std::min(buffer.size(), pending_.size());
+    std::copy_n(pending_.begin(), received, buffer.begin());
+    pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(received));
+    return received > 0 ? IoResult::Ok : IoResult::Timeout;
+  }
+  void discard_input() override { pending_.clear(); }
+  double baud_bps() const override { return 1e6; }
+
+ private:
+  std::vector<uint8_t> pending_;
+};
+
+TEST(HwDriver, APortThatEchoesEverythingIsRefusedAsSuch) {
+  // Issue 13: the echoed READ (0, 2) was taken for a reply, "model number 512".
+  EchoTransport port;
+  Bus bus(port, BusOptions{false, 0.0, 2});
+  Driver driver(bus, chain(), limits(), DriverOptions{}, [] { return int64_t{0}; });
+  std::string m;
+  EXPECT_EQ(driver.configure(m), StartResult::BusError);
+  EXPECT_NE(m.find("the port echoes what it is sent"), std::string::npos) << m;
+  EXPECT_EQ(m.find("512"), std::string::npos) << m;
+  EXPECT_GT(bus.totals().echoed_requests, 0u);
+}
 
 TEST(HwDriver, ConfigureSetsReturnDelayAndActivateHoldsWhereTheServosAre) {
   sim::SimConfig c;
@@ -207,6 +242,26 @@ TEST(HwDriver, AFrameCountsOnceThoughItsTargetsAreResent) {
   EXPECT_NEAR(seen[0].latency_s(), 0.002, 1e-12);
   EXPECT_EQ(seen[1].frame_seq, 43u);
   EXPECT_NEAR(seen[1].latency_s(), 0.010, 1e-12);
+}
+
+TEST(HwDriver, AResentFrameDoesNotCountAgainAfterManyOtherFrames) {
+  // Issue 13: the head's targets kept one frame while 64+ arm frames passed; its resend was counted
+  // again (a false latency of seconds). Each frame counts once, however many frames pass between.
+  Rig rig;
+  rig.start();
+  std::vector<LatencySample> seen;
+  rig.driver.on_latency_sample([&seen](const LatencySample& s) { seen.push_back(s); });
+  rig.wall_ns = 5'000'000'000;
+  (void)rig.driver.set_targets(cmd({"head_yaw"}, {0.1}, 7, 4'999'000'000), Clock::now());
+  (void)rig.driver.cycle(Clock::now());
+  for (uint64_t k = 0; k < 100; ++k) {
+    (void)rig.driver.set_targets(cmd({"arm_joint1"}, {0.1}, 100 + k, 5'000'000'000 + static_cast<int64_t>(k) * 1000), Clock::now());
+    (void)rig.driver.cycle(Clock::now());
+    (void)rig.driver.set_targets(cmd({"head_yaw"}, {0.1}, 7, 4'999'000'000), Clock::now());  // resent
+    (void)rig.driver.cycle(Clock::now());
+  }
+  ASSERT_EQ(seen.size(), 101u);
+  EXPECT_EQ(std::count_if(seen.begin(), seen.end(), [](const LatencySample& s) { return s.frame_seq == 7; }), 1);
 }
 
 TEST(HwDriver, WatchdogTorqueOffThenBackOnTargets) {

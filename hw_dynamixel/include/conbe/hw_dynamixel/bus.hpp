@@ -59,6 +59,7 @@ struct BusTotals {
   uint64_t retries = 0;
   uint64_t stray_replies = 0;  // a reply from another id (a late answer to an earlier request)
   uint64_t io_errors = 0;
+  uint64_t echoed_requests = 0;  // a "reply" identical to the request, byte for byte (echo: false)
 };
 
 class Bus {
@@ -83,6 +84,9 @@ class Bus {
 
   [[nodiscard]] const ServoCounters& counters(uint8_t id) const { return servo(id).counters; }
   [[nodiscard]] const BusTotals& totals() const { return totals_; }
+  /// Whether the last reply taken was our own request, byte for byte: the port echoes what it is
+  /// sent (a half-duplex adapter without echo cancellation, a loopback) and `echo` is off.
+  [[nodiscard]] bool last_reply_was_echo() const { return last_reply_was_echo_; }
   [[nodiscard]] const BusOptions& options() const { return options_; }
   /// Start-up is not time-critical: it may use a wider margin than the cycle.
   void set_timeout_margin_s(double margin_s) { options_.timeout_margin_s = margin_s; }
@@ -90,6 +94,7 @@ class Bus {
   [[nodiscard]] Transport& transport() { return transport_; }
 
  private:
+  bool last_reply_was_echo_ = false;
   struct ServoInfo {
     double return_delay_s = 500e-6;  // factory default until told otherwise
     uint8_t status_return_level = 2;

@@ -207,8 +207,9 @@ class Driver {
   mutable std::mutex mutex_;  // guards pending_, pending_latency_, events_, target counters
   std::vector<Pending> pending_;
   std::vector<LatencySample> pending_latency_;
-  static constexpr size_t kRecentFrames = 64;
-  std::deque<int64_t> recent_frames_;  // source_publish_time_ns of the frames already counted
+  // Per joint, the source_publish_time_ns of the newest frame counted: a frame counts once, however
+  // often (and after however many other frames) motion resends targets derived from it.
+  std::vector<int64_t> newest_counted_frame_ns_;
   std::vector<std::string> events_;
   std::vector<LatencySample> in_flight_latency_;  // cycle thread: frames whose goals go out next
   std::atomic<bool> new_targets_{false};
