@@ -448,14 +448,24 @@ class NodeImpl {
 
   /// New samples: once spin() runs, they are taken at once on the DDS thread that announced them
   /// (saving a thread hop per message), one callback at a time under callback_mutex_. Before
-  /// spin(), or when this thread is already inside a callback (a local write delivered
-  /// synchronously), the spin thread takes them instead.
+  /// spin(), when this thread is already inside a callback (a local write delivered
+  /// synchronously), or when another callback runs, the spin thread takes them instead.
+  ///
+  /// Never wait for callback_mutex_ here: Fast DDS calls this listener with the reader's own mutex
+  /// held, and the spin thread, holding callback_mutex_, may be taking from that same reader
+  /// (take_next_sample locks its mutex). Waiting was the replay stall of issue 13: the UDP receive
+  /// thread held the motivation reader and waited for callback_mutex_, the spin thread held
+  /// callback_mutex_ and waited for the motivation reader, for ever (and spin() never saw SIGTERM).
   void on_ready(size_t source) {
     if (!spinning_.load() || callback_owner_.load() == std::this_thread::get_id()) {
       executor_.notify_ready(source);
       return;
     }
-    std::lock_guard lock(callback_mutex_);
+    std::unique_lock lock(callback_mutex_, std::try_to_lock);
+    if (!lock.owns_lock()) {
+      executor_.notify_ready(source);
+      return;
+    }
     callback_owner_ = std::this_thread::get_id();
     drain(source);
     callback_owner_ = std::thread::id();
