@@ -402,11 +402,23 @@ void Driver::check_watchdog(Clock::time_point now) {
   }
 }
 
+bool Driver::answers_with_wide_margin(Joint& j) {
+  const WideMargin wide(bus_, options_.startup_margin_s);
+  Reply reply;
+  return bus_.ping(j.cfg.id, reply) == TxResult::Ok;
+}
+
 TxResult Driver::read_state(Joint& j) {
   Reply reply;
   const TxResult r = bus_.read(j.cfg.id, reg::kStateBlockStart, reg::kStateBlockLength, reply);
   if (r == TxResult::Timeout) {
     ++j.consecutive_timeouts;
+    if (j.responding && j.consecutive_timeouts >= options_.vanish_after_timeouts && answers_with_wide_margin(j)) {
+      // Timeouts in a row, yet it answers a PING given the start-up margin: on a loaded host the
+      // reply (or our wake-up) was late, the servo is there. Scheduling delay is not a vanish.
+      ++stats_.late_answers;
+      j.consecutive_timeouts = 0;
+    }
     if (j.responding && j.consecutive_timeouts >= options_.vanish_after_timeouts) {
       j.responding = false;
       j.probe_countdown = options_.vanished_probe_period;

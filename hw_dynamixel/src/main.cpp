@@ -325,6 +325,7 @@ int main(int argc, char** argv) {
       node.set_value("targets_rejected", static_cast<double>(st.targets_rejected));
       node.set_value("targets_clamped", static_cast<double>(st.targets_clamped));
       node.set_value("watchdog_trips", static_cast<double>(st.watchdog_trips));
+      node.set_value("late_answers", static_cast<double>(st.late_answers));
       node.set_value("timeouts", static_cast<double>(bt.timeouts));
       node.set_value("checksum_errors", static_cast<double>(bt.checksum_errors));
       node.set_value("error_replies", static_cast<double>(bt.error_replies));
@@ -355,7 +356,7 @@ int main(int argc, char** argv) {
              " retries=", t.retries, " stray_replies=", t.stray_replies, " io_errors=", t.io_errors,
              " targets_accepted=", s.targets_accepted, " targets_rejected=", s.targets_rejected,
              " targets_clamped=", s.targets_clamped, " watchdog_trips=", s.watchdog_trips,
-             " faults_torque_off=", s.faults_torque_off, " vanish_events=", s.vanish_events,
+             " faults_torque_off=", s.faults_torque_off, " vanish_events=", s.vanish_events, " late_answers=", s.late_answers,
              " latency_samples=", h.driver->latency().count(),
              " latency_p50_ms=", h.driver->latency().quantile_s(0.5) * 1e3,
              " latency_p99_ms=", h.driver->latency().quantile_s(0.99) * 1e3);

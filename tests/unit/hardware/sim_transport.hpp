@@ -16,7 +16,9 @@ class SimTransport final : public Transport {
   explicit SimTransport(sim::SimBus& bus) : bus_(bus) {}
   IoResult write_all(std::span<const uint8_t> bytes, Clock::time_point) override {
     ++writes_;
-    for (const sim::Outgoing& o : bus_.receive(bytes, Clock::now())) rx_.insert(rx_.end(), o.bytes.begin(), o.bytes.end());
+    const bool late = late_ && late_(bytes);
+    for (const sim::Outgoing& o : bus_.receive(bytes, Clock::now()))
+      if (!late) rx_.insert(rx_.end(), o.bytes.begin(), o.bytes.end());
     if (hook_ && writes_ == hook_at_) hook_();
     return IoResult::Ok;
   }
@@ -36,6 +38,9 @@ class SimTransport final : public Transport {
     hook_ = std::move(hook);
   }
   [[nodiscard]] uint64_t writes() const { return writes_; }
+  /// Requests for which `late` is true get their reply after every deadline (never, here): a servo
+  /// that is there but answers late, as on a loaded host.
+  void late_replies_for(std::function<bool(std::span<const uint8_t> request)> late) { late_ = std::move(late); }
 
  private:
   sim::SimBus& bus_;
@@ -43,6 +48,7 @@ class SimTransport final : public Transport {
   uint64_t writes_ = 0;
   uint64_t hook_at_ = 0;
   std::function<void()> hook_;
+  std::function<bool(std::span<const uint8_t>)> late_;
 };
 
 }  // namespace conbe::hw::testing

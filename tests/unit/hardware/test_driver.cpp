@@ -355,6 +355,28 @@ TEST(HwDriver, AVanishedServoIsHeldAndProbedWhileTheRestGoOn) {
   EXPECT_NE(rig.driver.take_events().back().find("answers again"), std::string::npos);
 }
 
+TEST(HwDriver, LateRepliesOnALoadedHostAreNotAVanishedServo) {
+  // Issue 13: under load, up to 9 servos were declared "stopped answering" at once. Timeouts in a
+  // row are a vanish only if a PING with the start-up margin goes unanswered too.
+  DriverOptions o;
+  o.vanish_after_timeouts = 3;
+  o.watchdog_timeout_s = 100;
+  Rig rig({}, o);
+  rig.start();
+  // Every READ of servo 8 is answered after its deadline; its PINGs are answered in time.
+  rig.port.late_replies_for([](std::span<const uint8_t> req) { return req.size() > 4 && req[2] == 8 && req[4] == 0x02; });
+  for (int i = 0; i < 7; ++i) (void)rig.driver.cycle(Clock::now());
+  EXPECT_TRUE(rig.driver.readings()[2].responding);
+  EXPECT_GE(rig.driver.stats().late_answers, 2u);
+  EXPECT_EQ(rig.driver.stats().vanish_events, 0u);
+  for (const auto& e : rig.driver.take_events()) EXPECT_EQ(e.find("stopped answering"), std::string::npos) << e;
+  // Gone for real: the PING is not answered either.
+  rig.port.late_replies_for([](std::span<const uint8_t> req) { return req.size() > 4 && req[2] == 8; });
+  for (int i = 0; i < 3; ++i) (void)rig.driver.cycle(Clock::now());
+  EXPECT_FALSE(rig.driver.readings()[2].responding);
+  EXPECT_EQ(rig.driver.stats().vanish_events, 1u);
+}
+
 TEST(HwDriver, DeactivateTurnsEveryTorqueOff) {
   Rig rig;
   rig.start();

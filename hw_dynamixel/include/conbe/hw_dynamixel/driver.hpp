@@ -113,6 +113,7 @@ struct DriverStats {
   uint64_t watchdog_trips = 0;
   uint64_t faults_torque_off = 0;
   uint64_t vanish_events = 0;
+  uint64_t late_answers = 0;   // timeouts in a row, but a PING with the start-up margin was answered
   double last_cycle_s = 0.0;
 };
 
@@ -176,6 +177,7 @@ class Driver {
   [[nodiscard]] TxResult write_goals(bool carried_new_target);
   void check_watchdog(Clock::time_point now);
   [[nodiscard]] TxResult read_state(Joint& j);
+  [[nodiscard]] bool answers_with_wide_margin(Joint& j);
   void torque_off(Joint& j, TorqueOffReason why);
   [[nodiscard]] bool torque_on(Joint& j);
   void event(const std::string& text);
