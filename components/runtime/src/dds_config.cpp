@@ -41,6 +41,11 @@ DdsConfig DdsConfig::load(const std::string& file) {
   }
   if (const char* server = std::getenv("ROS_DISCOVERY_SERVER"); server && *server)
     parse_server(server, cfg, "$ROS_DISCOVERY_SERVER");
+  if (const char* local = std::getenv("ROS_LOCALHOST_ONLY"); local && *local) {
+    const std::string v = local;
+    if (v != "0" && v != "1") throw ConfigError("$ROS_LOCALHOST_ONLY: expected 0 or 1, got '" + v + "'");
+    cfg.localhost_only = v == "1";
+  }
 
   std::string path = file;
   if (path.empty())
@@ -49,7 +54,7 @@ DdsConfig DdsConfig::load(const std::string& file) {
 
   const ConfigNode root = ConfigNode::load_file(path);
   if (root.is_null()) return cfg;
-  root.expect_only({"domain_id", "discovery", "peers", "server", "shared_memory", "interfaces"});
+  root.expect_only({"domain_id", "discovery", "peers", "server", "shared_memory", "interfaces", "localhost_only"});
   if (root.has("domain_id")) cfg.domain_id = static_cast<int>(root.get_in("domain_id", 0, 232));
   if (root.has("discovery")) {
     const std::string mode = root.get<std::string>("discovery");
@@ -84,6 +89,9 @@ DdsConfig DdsConfig::load(const std::string& file) {
       cfg.interfaces.push_back(addr);
     }
   }
+  if (root.has("localhost_only")) cfg.localhost_only = root.get<bool>("localhost_only");
+  if (cfg.localhost_only && !cfg.interfaces.empty())
+    root.child("interfaces").fail("interfaces and localhost_only exclude each other");
   if (cfg.discovery == Discovery::Peers && cfg.peers.empty()) root.fail("discovery: peers needs a 'peers' list");
   if (cfg.discovery == Discovery::Server && cfg.server_address.empty())
     root.fail("discovery: server needs 'server: ADDRESS:PORT'");

@@ -57,6 +57,9 @@ dds::DomainParticipantQos participant_qos(const std::string& name, const DdsConf
   qos.transport().use_builtin_transports = false;
   auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
   for (const auto& iface : config.interfaces) udp->interfaceWhiteList.push_back(iface);
+  // Localhost only: every UDP socket on the loopback interface (as ROS_LOCALHOST_ONLY does with
+  // Fast DDS), so no datagram leaves the host and none from another host is received.
+  if (config.localhost_only) udp->interfaceWhiteList = {"127.0.0.1"};
   qos.transport().user_transports.push_back(udp);
   if (config.shared_memory)
     qos.transport().user_transports.push_back(std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());

@@ -7,6 +7,8 @@
 #include "conbe/testing/process.hpp"
 
 #include <gtest/gtest.h>
+
+#include <cstdlib>
 #include <nlohmann/json.hpp>
 
 #include <sstream>
@@ -45,6 +47,10 @@ std::string field(const std::string& line, const std::string& name) {
   const auto begin = at + key.size();
   return line.substr(begin, line.find(' ', begin) - begin);
 }
+
+// Cyclone DDS (default config) talks on the host's first network interface, not on loopback: this
+// test's Fast DDS processes cannot be localhost only (the tests' default), or the two never meet.
+[[maybe_unused]] const bool kOnTheNetwork = [] { return setenv("ROS_LOCALHOST_ONLY", "0", 1) == 0; }();
 
 Process cyclone(const std::string& mode, const std::string& type, int count, int timeout_s) {
   return Process({bin("conbe-interop-cyclone"), mode, type, std::to_string(count), std::to_string(timeout_s)});

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <map>
 #include <thread>
 
 using namespace std::chrono_literals;
@@ -42,6 +43,8 @@ class TwoHosts {
   }
   std::string robot_ip() const { return "10.77." + subnet_ + ".1"; }
   std::string laptop_ip() const { return "10.77." + subnet_ + ".2"; }
+  /// The tests' default is localhost only; these processes are two hosts on a link.
+  static std::map<std::string, std::string> network() { return {{"ROS_LOCALHOST_ONLY", "0"}}; }
   std::vector<std::string> on_robot(std::vector<std::string> argv) const { return in(robot_, std::move(argv)); }
   std::vector<std::string> on_laptop(std::vector<std::string> argv) const { return in(laptop_, std::move(argv)); }
 
@@ -77,13 +80,13 @@ class TwoHostsTest : public ::testing::Test {
   }
   /// conbe-monitor on the laptop lists the talker with the robot's host and echoes its topic.
   void expect_monitor_sees_talker(const TwoHosts& hosts, const std::string& laptop_dds) {
-    Process list(hosts.on_laptop({bin("conbe-monitor"), "--dds", laptop_dds, "list", "--wait", "5"}));
+    Process list(hosts.on_laptop({bin("conbe-monitor"), "--dds", laptop_dds, "list", "--wait", "5"}), TwoHosts::network());
     ASSERT_EQ(list.wait(60s), 0) << list.output();
     EXPECT_THAT(list.output(), HasSubstr("/conbe/emotion  [conbe_msgs::msg::dds_::EmotionState_]"));
     EXPECT_THAT(list.output(), HasSubstr("publisher   talker @ "));
     EXPECT_THAT(list.output(), HasSubstr("/diagnostics"));
     Process echo(hosts.on_laptop({bin("conbe-monitor"), "--dds", laptop_dds, "echo", "emotion", "--json", "--count",
-                                  "3", "--wait", "20"}));
+                                  "3", "--wait", "20"}), TwoHosts::network());
     ASSERT_EQ(echo.wait(60s), 0) << echo.output();
     EXPECT_THAT(echo.output(), HasSubstr("\"probabilities\":[1.0,0.0,0.0,0.0,0.0,0.0]"));
   }
@@ -95,7 +98,7 @@ class TwoHostsTest : public ::testing::Test {
 TEST_F(TwoHostsTest, DefaultMulticastDiscovery) {
   TwoHosts hosts(true);
   const std::string cfg = dds("multicast.yaml", "discovery: multicast\n");
-  Process talker(hosts.on_robot({bin("conbe-test-talker"), "--dds", cfg}));
+  Process talker(hosts.on_robot({bin("conbe-test-talker"), "--dds", cfg}), TwoHosts::network());
   expect_monitor_sees_talker(hosts, cfg);
 }
 
@@ -104,23 +107,41 @@ TEST_F(TwoHostsTest, InitialPeersWhenMulticastIsBlocked) {
   // Control: with multicast blocked, default discovery finds nothing.
   const std::string multicast = dds("multicast.yaml", "discovery: multicast\n");
   {
-    Process talker(hosts.on_robot({bin("conbe-test-talker"), "--dds", multicast}));
-    Process list(hosts.on_laptop({bin("conbe-monitor"), "--dds", multicast, "list", "--wait", "4"}));
+    Process talker(hosts.on_robot({bin("conbe-test-talker"), "--dds", multicast}), TwoHosts::network());
+    Process list(hosts.on_laptop({bin("conbe-monitor"), "--dds", multicast, "list", "--wait", "4"}), TwoHosts::network());
     ASSERT_EQ(list.wait(60s), 0) << list.output();
     EXPECT_THAT(list.output(), ::testing::Not(HasSubstr("talker")));
   }
   Process talker(hosts.on_robot(
-      {bin("conbe-test-talker"), "--dds", dds("robot.yaml", "discovery: peers\npeers: [" + hosts.laptop_ip() + "]\n")}));
+      {bin("conbe-test-talker"), "--dds", dds("robot.yaml", "discovery: peers\npeers: [" + hosts.laptop_ip() + "]\n")}), TwoHosts::network());
   expect_monitor_sees_talker(hosts, dds("laptop.yaml", "discovery: peers\npeers: [" + hosts.robot_ip() + "]\n"));
 }
 
 TEST_F(TwoHostsTest, DiscoveryServerWhenMulticastIsBlocked) {
   TwoHosts hosts(false);
-  Process server(hosts.on_robot({"/usr/bin/fast-discovery-server", "-i", "0", "-l", hosts.robot_ip(), "-p", "11811"}));
+  Process server(hosts.on_robot({"/usr/bin/fast-discovery-server", "-i", "0", "-l", hosts.robot_ip(), "-p", "11811"}), TwoHosts::network());
   const std::string cfg = dds("server.yaml", "discovery: server\nserver: " + hosts.robot_ip() + ":11811\n");
-  Process talker(hosts.on_robot({bin("conbe-test-talker"), "--dds", cfg}));
+  Process talker(hosts.on_robot({bin("conbe-test-talker"), "--dds", cfg}), TwoHosts::network());
   expect_monitor_sees_talker(hosts, cfg);
   talker.stop();
   server.signal(SIGINT);  // the server's own orderly stop (SIGTERM would leak its SHM segment)
   server.wait(10s);
+}
+
+TEST_F(TwoHostsTest, LocalhostOnlyIsHeardByNoOtherHost) {
+  // The same link and multicast discovery as DefaultMulticastDiscovery, but the talker is on
+  // localhost only: the laptop hears nothing from it (and it nothing from the laptop), while a
+  // monitor on the robot itself does.
+  TwoHosts hosts(true);
+  const std::string cfg = dds("multicast.yaml", "discovery: multicast\n");
+  const std::string local = dds("local.yaml", "discovery: multicast\nlocalhost_only: true\n");
+  Process talker(hosts.on_robot({bin("conbe-test-talker"), "--dds", local}), TwoHosts::network());
+  Process remote(hosts.on_laptop({bin("conbe-monitor"), "--dds", cfg, "list", "--wait", "5"}), TwoHosts::network());
+  ASSERT_EQ(remote.wait(60s), 0) << remote.output();
+  EXPECT_THAT(remote.output(), ::testing::Not(HasSubstr("talker")));
+  Process same_host(hosts.on_robot({bin("conbe-monitor"), "--dds", local, "echo", "emotion", "--json", "--count", "2",
+                                    "--wait", "20"}),
+                    TwoHosts::network());
+  ASSERT_EQ(same_host.wait(60s), 0) << same_host.output();
+  EXPECT_THAT(same_host.output(), HasSubstr("\"probabilities\":[1.0,0.0,0.0,0.0,0.0,0.0]"));
 }

@@ -1,6 +1,7 @@
 #include "conbe/testing/process.hpp"
 
 #include <fcntl.h>
+#include <sys/file.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
@@ -18,13 +19,37 @@ namespace conbe::testing {
 std::string bin(const std::string& name) { return std::string(CONBE_BIN_DIR) + "/" + name; }
 
 int unique_domain_id() {
-  // Domain ids 0..232 are valid; keep clear of 0 (the default a user's own system may use).
-  return 1 + static_cast<int>(getpid() % 200);
+  // Domain ids 0..232 are valid; the tests use 1..200 (clear of 0, the default a user's own system
+  // may use, and of the demo's 201..232). The id is this process's while it holds the lock file
+  // /tmp/conbe-dds-domains/<id>.lock (flock: released when the process ends, however it ends), so
+  // no two concurrent test processes on this machine share one; the search starts at a pid-derived
+  // id. The first call also puts this process and its children on localhost only
+  // ($ROS_LOCALHOST_ONLY=1, unless already set): a test's traffic never leaves the machine and no
+  // robot on the network is heard.
+  static const int id = [] {
+    if (!std::getenv("ROS_LOCALHOST_ONLY")) setenv("ROS_LOCALHOST_ONLY", "1", 1);
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "conbe-dds-domains";
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    constexpr int kFirst = 1, kCount = 200;
+    const int start = static_cast<int>(getpid() % kCount);
+    for (int k = 0; k < kCount; ++k) {
+      const int candidate = kFirst + (start + k) % kCount;
+      const std::string file = (dir / (std::to_string(candidate) + ".lock")).string();
+      const int fd = ::open(file.c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0666);
+      if (fd < 0) continue;
+      if (::flock(fd, LOCK_EX | LOCK_NB) == 0) return candidate;  // fd stays open: the lock is ours
+      ::close(fd);
+    }
+    throw std::runtime_error("unique_domain_id: all 200 test domains are locked by other processes");
+  }();
+  return id;
 }
 
 Process::Process(std::vector<std::string> argv, std::map<std::string, std::string> env) {
   if (argv.empty()) throw std::invalid_argument("Process: empty argv");
   if (!env.count("ROS_DOMAIN_ID")) env["ROS_DOMAIN_ID"] = std::to_string(unique_domain_id());
+  if (!env.count("ROS_LOCALHOST_ONLY")) env["ROS_LOCALHOST_ONLY"] = std::getenv("ROS_LOCALHOST_ONLY") ? std::getenv("ROS_LOCALHOST_ONLY") : "1";
   static_cast<void>(std::filesystem::create_directories(std::filesystem::temp_directory_path()));
   char log_template[] = "/tmp/conbe-proc-XXXXXX";
   const int log_fd = mkstemp(log_template);

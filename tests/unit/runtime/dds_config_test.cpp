@@ -44,3 +44,24 @@ TEST(DdsConfig, RejectsBadAddressesWithFileLineAndKey) {
                conbe::rt::ConfigError);
   EXPECT_THROW(static_cast<void>(DdsConfig::load(dir.write("e.yaml", "discovery: peers\n"))), conbe::rt::ConfigError);
 }
+
+TEST(DdsConfig, LocalhostOnlyFromTheFileOrTheEnvironment) {
+  unsetenv("ROS_DISCOVERY_SERVER");
+  unsetenv("CONBE_DDS_CONFIG");
+  conbe::testing::TempDir dir;
+  setenv("ROS_LOCALHOST_ONLY", "0", 1);
+  EXPECT_FALSE(DdsConfig::load("").localhost_only);
+  EXPECT_TRUE(DdsConfig::load(dir.write("a.yaml", "localhost_only: true\n")).localhost_only);
+  setenv("ROS_LOCALHOST_ONLY", "1", 1);
+  EXPECT_TRUE(DdsConfig::load("").localhost_only);
+  EXPECT_FALSE(DdsConfig::load(dir.write("b.yaml", "localhost_only: false\n")).localhost_only);
+  setenv("ROS_LOCALHOST_ONLY", "yes", 1);
+  EXPECT_THROW(static_cast<void>(DdsConfig::load("")), conbe::rt::ConfigError);
+  setenv("ROS_LOCALHOST_ONLY", "1", 1);
+  try {
+    static_cast<void>(DdsConfig::load(dir.write("c.yaml", "interfaces: [10.0.0.2]\n")));
+    FAIL() << "no error";
+  } catch (const conbe::rt::ConfigError& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("c.yaml:1: key 'interfaces': interfaces and localhost_only exclude each other"));
+  }
+}

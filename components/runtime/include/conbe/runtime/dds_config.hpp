@@ -10,6 +10,9 @@
 //                                 $ROS_DISCOVERY_SERVER also selects this mode
 //   shared_memory: true          use the SHM transport on one host (UDP always on)
 //   interfaces: [10.0.0.2]       restrict UDP to these local addresses (default: all)
+//   localhost_only: false        UDP on the loopback interface only (127.0.0.1), plus shared memory:
+//                                 nothing leaves this machine, nothing from another host is heard
+//                                 (like ROS_LOCALHOST_ONLY; $ROS_LOCALHOST_ONLY=1 sets it too)
 
 #include <string>
 #include <vector>
@@ -26,8 +29,9 @@ struct DdsConfig {
   int server_port = 11811;
   bool shared_memory = true;
   std::vector<std::string> interfaces;  // IPv4 addresses of local interfaces to use
+  bool localhost_only = false;
 
-  /// The defaults, then the environment ($ROS_DOMAIN_ID, $ROS_DISCOVERY_SERVER), then `file`
+  /// The defaults, then the environment ($ROS_DOMAIN_ID, $ROS_DISCOVERY_SERVER, $ROS_LOCALHOST_ONLY), then `file`
   /// (or $CONBE_DDS_CONFIG when `file` is empty). Throws ConfigError on a malformed file.
   static DdsConfig load(const std::string& file);
 };

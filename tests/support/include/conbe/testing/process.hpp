@@ -16,14 +16,16 @@ namespace conbe::testing {
 /// Full path of an executable in build/bin.
 [[nodiscard]] std::string bin(const std::string& name);
 
-/// A DDS domain id of its own for this test process (so parallel ctest runs do not hear each other).
+/// A DDS domain id of its own for this test process, locked (so no two concurrent test processes
+/// share one), on localhost only (the first call sets $ROS_LOCALHOST_ONLY=1 unless it is set).
 [[nodiscard]] int unique_domain_id();
 
 class Process {
  public:
   /// Starts argv[0] with the rest as arguments; stdout and stderr go (merged) to a log file.
   /// `env` entries are added to the inherited environment; ROS_DOMAIN_ID is set to
-  /// unique_domain_id() unless `env` sets it.
+  /// unique_domain_id() and ROS_LOCALHOST_ONLY to 1 unless `env` (or, for the latter, the test's
+  /// own environment) sets them.
   explicit Process(std::vector<std::string> argv, std::map<std::string, std::string> env = {});
   ~Process();
   Process(const Process&) = delete;
