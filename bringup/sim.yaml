@@ -2,45 +2,59 @@
 #   conbe-launch bringup/sim.yaml dataset:=build/datasets/condition1 [mode:=lockstep]
 # Started in this order, each once the previous one is set up, so that no frame is published before
 # its consumers exist; stopped in reverse order (replay first, the hardware and its bus last).
+# Every component but replay restarts on failure (up to 5 times): a crash of one does not stop the robot. A
+# SIGKILLed hw_dynamixel leaves the servos' torque on until it is back (nothing in software can do
+# otherwise); see docs/architecture.md for what each restart means.
 description: replay (both cameras) -> dopamine -> motivation -> cognition -> emotion -> behavior -> motion -> hw_dynamixel on conbe-dxl-sim; eyes headless
 ready: notify
 stop_timeout_s: 8
 components:
   - name: dxl_sim
     executable: conbe-dxl-sim
+    restart: on-failure          # a crashed or SIGKILLed component comes back (backoff 0.5 s, doubled)
     args: [--config, "${config_dir}/config/dxl_sim.yaml", --link, "${run_dir}/dxl",
            --dump, "${run_dir}/dxl_registers.json"]
     ready: started
     wait_for_file: "${run_dir}/dxl"
   - name: hw_dynamixel
     executable: conbe-hw-dynamixel
+    restart: on-failure          # a crashed or SIGKILLed component comes back (backoff 0.5 s, doubled)
     params: config/hw_dynamixel.yaml
     overrides: ["port:=${run_dir}/dxl"]
   - name: eyes
     executable: conbe-eyes
+    restart: on-failure          # a crashed or SIGKILLed component comes back (backoff 0.5 s, doubled)
     params: config/eyes.yaml
     overrides: ["display:=false"]   # headless: eyes/image only
   - name: motion
     executable: conbe-motion
+    restart: on-failure          # a crashed or SIGKILLed component comes back (backoff 0.5 s, doubled)
     params: config/motion.yaml
   - name: behavior
     executable: conbe-behavior
+    restart: on-failure          # a crashed or SIGKILLed component comes back (backoff 0.5 s, doubled)
     params: config/behavior.yaml
   - name: emotion
     executable: conbe-emotion
+    restart: on-failure          # a crashed or SIGKILLed component comes back (backoff 0.5 s, doubled)
     params: config/emotion.yaml
   - name: cognition
     executable: conbe-cognition
+    restart: on-failure          # a crashed or SIGKILLed component comes back (backoff 0.5 s, doubled)
     params: config/cognition.yaml
     ready_timeout_s: 60            # trains its two maps at start-up
   - name: motivation
     executable: conbe-motivation
+    restart: on-failure          # a crashed or SIGKILLed component comes back (backoff 0.5 s, doubled)
     params: config/motivation.yaml
   - name: dopamine
     executable: conbe-dopamine
+    restart: on-failure          # a crashed or SIGKILLed component comes back (backoff 0.5 s, doubled)
     params: config/dopamine.yaml
   - name: replay
     executable: conbe-replay
+    # No restart: a restarted replay would start the stream's time at 0 again, and motion ignores
+    # inputs older than its last step (issue 13, not done yet); its failure ends the run instead.
     params: config/replay.yaml
     # Wait until the whole chain is connected before the first frame.
     overrides: ["graph_topics:=[dopamine, motivation, factors, emotion, behavior, joint_targets/arm, joint_targets/head]"]

@@ -26,7 +26,7 @@ void remove(const std::filesystem::path& file, ShmCleanResult& result) {
 
 }  // namespace
 
-ShmCleanResult clean_zombie_shm(const std::string& shm_dir) {
+ShmCleanResult clean_zombie_shm(const std::string& shm_dir, bool ports) {
   ShmCleanResult result;
   // Segments: fastrtps_<16 hex>_el (the lock) beside fastrtps_<16 hex> (the segment).
   static const std::regex segment_lock("^fastrtps_[0-9a-z]{16}_el$");
@@ -38,7 +38,7 @@ ShmCleanResult clean_zombie_shm(const std::string& shm_dir) {
   for (const auto& path : entries) {
     const std::string name = path.filename().string();
     const bool segment = std::regex_match(name, segment_lock);
-    const bool port = std::regex_match(name, port_lock);
+    const bool port = ports && std::regex_match(name, port_lock);
     if ((!segment && !port) || !std::filesystem::exists(path) || is_locked(path.string())) continue;
     const std::string base = name.substr(0, name.size() - 3);
     remove(path, result);

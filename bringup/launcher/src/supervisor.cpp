@@ -205,7 +205,8 @@ class Run {
   void on_exit(Child& c, int status) {
     c.pid = -1;
     const bool clean = WIFEXITED(status) && WEXITSTATUS(status) == 0;
-    if (!clean) report_shm(clean_zombie_shm());
+    // The others still run: segments only, never the ports they may have mapped (shm_cleaner.hpp).
+    if (!clean) report_shm(clean_zombie_shm("/dev/shm", false));
     if (shutting_down_) {
       log_.info(c.spec.name, " ", describe_status(status));
       c.state = State::Done;

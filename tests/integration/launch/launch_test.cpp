@@ -197,6 +197,22 @@ TEST(ShmCleaner, RemovesZombieSegmentsAndPortsButNotLiveOnes) {
   EXPECT_TRUE(fs::exists(shm.file("unrelated")));
 }
 
+TEST(ShmCleaner, WhilePeersLiveOnlySegmentsGoNotPorts) {
+  // After a crash the others still run and may have the dead listener's port mapped: it stays.
+  TempDir shm;
+  for (const char* f : {"fastrtps_0123456789abcdef", "fastrtps_0123456789abcdef_el", "fastrtps_port7411",
+                        "fastrtps_port7411_el", "sem.fastrtps_port7411_mutex"})
+    shm.write(f, "x");
+  const auto result = conbe::launch::clean_zombie_shm(shm.path(), false);
+  EXPECT_EQ(result.zombie_segments, 1);
+  EXPECT_EQ(result.zombie_ports, 0);
+  namespace fs = std::filesystem;
+  EXPECT_FALSE(fs::exists(shm.file("fastrtps_0123456789abcdef")));
+  EXPECT_TRUE(fs::exists(shm.file("fastrtps_port7411")));
+  EXPECT_TRUE(fs::exists(shm.file("fastrtps_port7411_el")));
+  EXPECT_TRUE(fs::exists(shm.file("sem.fastrtps_port7411_mutex")));
+}
+
 TEST_F(Launch, CleansSharedMemoryThatACrashedFastDdsProcessLeft) {
   // A real Fast DDS process killed with SIGKILL leaves its segments behind in /dev/shm.
   auto shm_files = [] {

@@ -3,6 +3,11 @@
 //   - SIGKILL of conbe-launch: every child gets SIGTERM (PR_SET_PDEATHSIG) and shuts down in its own
 //     order; hw_dynamixel turns every servo's torque off although its log is a pipe nobody reads any
 //     more (SIGPIPE would kill it), and the simulator answers until the bus is quiet.
+//   - SIGKILL of motion (everything on the bus comes from it) while the dataset plays: sim.yaml's
+//     restart policy brings it back and goals derived from frames newer than any before the kill
+//     reach the bus again (hw_dynamixel's latency log: one row per frame written to the servos).
+//     (Not for the components upstream: the head camera's path to motion goes on without them, so
+//     the bus alone cannot tell that they rejoined.)
 #include "conbe/testing/process.hpp"
 #include "conbe/testing/temp_dir.hpp"
 
@@ -11,9 +16,11 @@
 
 #include <signal.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <optional>
 #include <regex>
@@ -65,6 +72,72 @@ std::map<std::string, pid_t> started_pids(const std::string& output) {
 }
 
 bool alive(pid_t pid) { return ::kill(pid, 0) == 0; }
+
+/// The largest frame_seq in hw_dynamixel's latency log (frame_seq,source_publish_time_ns,write_time_ns).
+std::optional<uint64_t> newest_frame_on_bus(const fs::path& csv) {
+  std::ifstream in(csv);
+  std::string line;
+  std::optional<uint64_t> newest;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    const auto comma = line.find(',');
+    if (comma == std::string::npos || line.find(',', comma + 1) == std::string::npos) continue;  // being written
+    try {
+      const uint64_t seq = std::stoull(line.substr(0, comma));
+      newest = newest ? std::max(*newest, seq) : seq;
+    } catch (const std::exception&) {
+    }
+  }
+  return newest;
+}
+
+void expect_restarted_component_rejoins(const std::string& component) {
+  SCOPED_TRACE(component);
+  const conbe::testing::TempDir dir;
+  const fs::path run_dir = dir.file("run");
+  const fs::path csv = dir.file("latency.csv");
+  conbe::testing::Process launch({conbe::testing::bin("conbe-launch"), kSource + "/bringup/sim.yaml", "--run-dir",
+                                  run_dir.string(), "dataset:=" + kBuild + "/datasets/condition1", "replay.loop:=true",
+                                  "hw_dynamixel.latency_log:=" + csv.string()});
+  ASSERT_TRUE(launch.wait_for_output("in realtime", 180s)) << launch.output();
+  // Frames reach the bus.
+  std::optional<uint64_t> before;
+  for (auto deadline = std::chrono::steady_clock::now() + 60s; std::chrono::steady_clock::now() < deadline && !before;)
+    if (!(before = newest_frame_on_bus(csv))) std::this_thread::sleep_for(100ms);
+  ASSERT_TRUE(before) << "no frame reached the bus\n" << launch.output();
+  const auto pids = started_pids(launch.output());
+  ASSERT_TRUE(pids.count(component)) << launch.output();
+  const auto killed_at = std::chrono::steady_clock::now();
+  ASSERT_EQ(::kill(pids.at(component), SIGKILL), 0);
+  const std::optional<uint64_t> at_kill = newest_frame_on_bus(csv);
+  ASSERT_TRUE(launch.wait_for_output(component + " was killed by signal Killed: restart 1 of", 30s)) << launch.output();
+  // Restarted (a second "started <component>") and frames newer than any before the kill on the bus.
+  bool resumed = false;
+  std::optional<std::chrono::steady_clock::time_point> restarted_at, first_new_frame_at;
+  for (auto deadline = std::chrono::steady_clock::now() + 90s; std::chrono::steady_clock::now() < deadline && !resumed;) {
+    const auto now = newest_frame_on_bus(csv);
+    const std::string out = launch.output();
+    const bool restarted = out.find("started " + component + " (pid", out.find("restart 1 of")) != std::string::npos;
+    if (restarted && !restarted_at) restarted_at = std::chrono::steady_clock::now();
+    if (restarted && now && *now > *at_kill && !first_new_frame_at) first_new_frame_at = std::chrono::steady_clock::now();
+    resumed = restarted && now && *now > *at_kill + 30;  // a second of frames at 30 fps after the kill
+    if (!resumed) std::this_thread::sleep_for(50ms);
+  }
+  // For the record (not asserted: no timing in tests), to a 50 ms polling resolution.
+  auto since_kill_s = [&](const auto& t) { return t ? std::chrono::duration<double>(*t - killed_at).count() : -1.0; };
+  std::cout << component << ": SIGKILL -> restarted " << since_kill_s(restarted_at) << " s, -> first newer frame on the bus "
+            << since_kill_s(first_new_frame_at) << " s" << std::endl;
+  EXPECT_TRUE(resumed) << "newest frame on the bus before the kill " << *at_kill << ", now "
+                       << newest_frame_on_bus(csv).value_or(0) << "\n" << launch.output();
+  EXPECT_TRUE(launch.running()) << launch.output();
+  launch.stop(30s);
+}
+
+}  // namespace
+
+TEST(RobotFaults, ASigkilledMotionIsRestartedAndTheRobotResumes) { expect_restarted_component_rejoins("motion"); }
+
+namespace {
 
 }  // namespace
 

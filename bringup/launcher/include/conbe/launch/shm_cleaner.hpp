@@ -14,6 +14,12 @@ struct ShmCleanResult {
   std::vector<std::string> removed;  // file names
 };
 
-[[nodiscard]] ShmCleanResult clean_zombie_shm(const std::string& shm_dir = "/dev/shm");
+/// `ports`: also the ports of dead listeners. Only when none of our children runs (start, end): a
+/// live process that wrote to a dead listener's port keeps it mapped, and the listener restarted
+/// with the same participant id reopens that port by name; removed, it would create a new file
+/// while the live writers went on pushing into the old, unlinked one, and the restarted process
+/// would hear nothing from them (issue 13: a restart that never rejoined the graph). Segments have
+/// random names, are never reopened, and always go.
+[[nodiscard]] ShmCleanResult clean_zombie_shm(const std::string& shm_dir = "/dev/shm", bool ports = true);
 
 }  // namespace conbe::launch
