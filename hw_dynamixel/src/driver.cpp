@@ -405,7 +405,10 @@ void Driver::check_watchdog(Clock::time_point now) {
 bool Driver::answers_with_wide_margin(Joint& j) {
   const WideMargin wide(bus_, options_.startup_margin_s);
   Reply reply;
-  return bus_.ping(j.cfg.id, reply) == TxResult::Ok;
+  // Twice: the late reply to the last READ may arrive during the first PING and spoil it.
+  for (int attempt = 0; attempt < 2; ++attempt)
+    if (bus_.ping(j.cfg.id, reply) == TxResult::Ok) return true;
+  return false;
 }
 
 TxResult Driver::read_state(Joint& j) {

@@ -406,6 +406,10 @@ class NodeImpl {
   /// Runs the stop hooks once, whoever calls first (the spin thread when spin() returns, the
   /// destructor, or force_exit()).
   void run_stop_hooks() {
+    // A second caller (the forced exit while the spin thread runs them) waits for the first, so
+    // that _exit never cuts a hook short (hw_dynamixel's park is bounded by its park_timeout_s).
+    std::unique_lock running(stop_hooks_running_, std::defer_lock);
+    if (!running.try_lock_for(std::chrono::seconds(120))) return;
     if (stop_hooks_started_.exchange(true)) return;
     std::vector<std::function<void()>> hooks;
     {
@@ -558,6 +562,7 @@ class NodeImpl {
 
   std::vector<std::function<void()>> stop_hooks_;  // guarded by mutex_
   std::atomic<bool> stop_hooks_started_{false};
+  std::timed_mutex stop_hooks_running_;
   std::chrono::milliseconds stop_grace_{5000};
 
   sigset_t stop_signals_{};
