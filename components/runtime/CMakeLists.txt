@@ -1,6 +1,6 @@
 # Configuration reading, declared parameters and logging alone (no DDS), for pure libraries and tools
 # that take YAML.
-add_library(conbe_config STATIC src/config.cpp src/log.cpp src/parameters.cpp)
+add_library(conbe_config STATIC src/config.cpp src/log.cpp src/throttled_log.cpp src/parameters.cpp)
 target_include_directories(conbe_config PUBLIC include)
 target_link_libraries(conbe_config PUBLIC yaml-cpp)
 

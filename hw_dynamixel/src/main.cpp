@@ -16,6 +16,7 @@
 #include "conbe/hw_dynamixel/serial_port.hpp"
 #include "conbe/hw_dynamixel/wire_timing.hpp"
 #include "conbe/runtime/node.hpp"
+#include "conbe/runtime/throttled_log.hpp"
 #include "conbe/runtime/time.hpp"
 
 #include <pthread.h>
@@ -71,6 +72,12 @@ struct Hardware {
   std::atomic<bool> failed{false};
   hw::ShutdownAction shutdown_action = hw::ShutdownAction::TorqueOff;
   std::ofstream latency_csv;
+
+  // Leaving the servos safe (stop the cycle, park if configured, torque off) happens once, from the
+  // runtime's stop hook as soon as spin() returns (before the DDS teardown), from the forced exit of
+  // a stop that hangs, or from main when setup failed after activation.
+  std::timed_mutex safe_mutex;
+  bool safe_done = false;
 
   std::mutex mutex;  // guards the snapshot
   std::vector<hw::JointReading> readings;
@@ -129,6 +136,23 @@ void cycle_loop(Hardware& h, double rate_hz, int rt_priority, const rt::Logger& 
   }
 }
 
+/// Stops the cycle, parks (if configured) and turns every servo's torque off. Logs only afterwards:
+/// the log may be a pipe whose reader is gone, and nothing here may wait for it.
+void leave_safe(Hardware& h, const rt::Logger& log) {
+  std::unique_lock lock(h.safe_mutex, std::defer_lock);
+  // A second caller (the forced exit) waits for the first, which is bounded by park_timeout_s.
+  if (!lock.try_lock_for(std::chrono::seconds(70)) || h.safe_done) return;
+  h.safe_done = true;
+  h.stop = true;
+  if (h.thread.joinable()) h.thread.join();
+  if (!h.driver || h.failed) return;
+  std::optional<bool> parked;
+  if (h.shutdown_action == hw::ShutdownAction::ParkThenTorqueOff) parked = h.driver->park(std::chrono::steady_clock::now());
+  const size_t confirmed = h.driver->deactivate();
+  if (parked) log.info(*parked ? "parked" : "park incomplete (timeout)");
+  log.info("torque off: ", confirmed, " of ", h.driver->joint_count(), " servos confirmed");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -166,6 +190,7 @@ int main(int argc, char** argv) {
     bo.max_retries = static_cast<int>(p.get_int("max_retries"));
     h.bus = std::make_unique<hw::Bus>(*h.port, bo);
     h.driver = std::make_unique<hw::Driver>(*h.bus, servos, limits, o, [] { return rt::wall_clock_ns(); });
+    node.on_stop([&h, &log] { leave_safe(h, log); });
     std::string message;
     if (const hw::StartResult r = h.driver->configure(message); r != hw::StartResult::Ok)
       throw std::runtime_error("start-up check failed on " + device + ": " + message);
@@ -185,9 +210,10 @@ int main(int argc, char** argv) {
     }
 
     // Targets.
+    auto refused = std::make_shared<rt::ThrottledLog>(node.log());
     for (const char* topic : {"joint_targets/arm", "joint_targets/head"}) {
       node.subscribe<conbe_msgs::msg::JointTargets>(
-          topic, rt::Qos::Command, [&h, &node, topic = std::string(topic)](const conbe_msgs::msg::JointTargets& m) {
+          topic, rt::Qos::Command, [&h, refused, topic = std::string(topic)](const conbe_msgs::msg::JointTargets& m) {
             hw::TargetCommand c;
             c.names.assign(m.name().begin(), m.name().end());
             c.position_rad = m.position_rad();
@@ -196,7 +222,9 @@ int main(int argc, char** argv) {
             c.frame_seq = m.frame().seq();
             c.source_publish_time_ns = m.frame().source_publish_time_ns();
             const hw::TargetResult r = h.driver->set_targets(c, std::chrono::steady_clock::now());
-            if (!hw::accepted(r)) node.log().warn(topic, " frame ", c.frame_seq, ": ", hw::to_string(r));
+            // Rate-limited with a count: a publisher flooding NaN targets must not flood the log.
+            if (!hw::accepted(r))
+              refused->warn(topic + hw::to_string(r), topic + " frame " + std::to_string(c.frame_seq) + ": " + hw::to_string(r));
           });
     }
 
@@ -297,6 +325,7 @@ int main(int argc, char** argv) {
       node.set_value("targets_rejected", static_cast<double>(st.targets_rejected));
       node.set_value("targets_clamped", static_cast<double>(st.targets_clamped));
       node.set_value("watchdog_trips", static_cast<double>(st.watchdog_trips));
+      node.set_value("late_answers", static_cast<double>(st.late_answers));
       node.set_value("timeouts", static_cast<double>(bt.timeouts));
       node.set_value("checksum_errors", static_cast<double>(bt.checksum_errors));
       node.set_value("error_replies", static_cast<double>(bt.error_replies));
@@ -316,16 +345,9 @@ int main(int argc, char** argv) {
                            static_cast<int>(p.get_int("rt_priority")), std::cref(log));
   }, conbe::rt::NodeOptions::described("The only process that opens the Dynamixel bus (Protocol 1.0): joint_targets -> SYNC_WRITE, joint_states, diagnostics"));
 
-  // spin() has returned (signal, shutdown or error) and the Node is gone: leave the arm safe.
-  h.stop = true;
-  if (h.thread.joinable()) h.thread.join();
-  if (h.driver && !h.failed) {
-    if (h.shutdown_action == hw::ShutdownAction::ParkThenTorqueOff) {
-      log.info(h.driver->park(std::chrono::steady_clock::now()) ? "parked" : "park incomplete (timeout)");
-    }
-    const size_t confirmed = h.driver->deactivate();
-    log.info("torque off: ", confirmed, " of ", h.driver->joint_count(), " servos confirmed");
-  }
+  // The Node is gone; its stop hook has normally left the arm safe already (this covers a setup
+  // that failed after activation).
+  leave_safe(h, log);
   if (h.driver) {
     const hw::BusTotals& t = h.bus->totals();
     const hw::DriverStats s = h.driver->stats();
@@ -334,7 +356,7 @@ int main(int argc, char** argv) {
              " retries=", t.retries, " stray_replies=", t.stray_replies, " io_errors=", t.io_errors,
              " targets_accepted=", s.targets_accepted, " targets_rejected=", s.targets_rejected,
              " targets_clamped=", s.targets_clamped, " watchdog_trips=", s.watchdog_trips,
-             " faults_torque_off=", s.faults_torque_off, " vanish_events=", s.vanish_events,
+             " faults_torque_off=", s.faults_torque_off, " vanish_events=", s.vanish_events, " late_answers=", s.late_answers,
              " latency_samples=", h.driver->latency().count(),
              " latency_p50_ms=", h.driver->latency().quantile_s(0.5) * 1e3,
              " latency_p99_ms=", h.driver->latency().quantile_s(0.99) * 1e3);

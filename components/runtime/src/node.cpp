@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <atomic>
 #include <condition_variable>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -23,6 +24,7 @@
 #include <list>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -39,6 +41,9 @@ std::string program_name(int argc, char** argv, std::string component) {
   std::replace(component.begin(), component.end(), '_', '-');
   return "conbe-" + component;
 }
+
+/// Exit code of a process that forced itself out after its stop deadline.
+constexpr int kForcedExitCode = 3;
 
 std::string hostname() {
   char name[256] = {};
@@ -319,6 +324,10 @@ class NodeImpl {
     self_.host = hostname();
     self_.pid = static_cast<long>(getpid());
 
+    // A log line written into a closed pipe (the launcher was killed) must not kill the process
+    // before it has shut down in order: write(2) gets EPIPE instead, which the Logger ignores.
+    ::signal(SIGPIPE, SIG_IGN);
+    stop_grace_ = stop_grace_from_environment();
     if (options_.install_signal_handlers) {
       // Block the stop signals in every thread (DDS threads inherit the mask from this one), and
       // take them synchronously on a thread of our own.
@@ -335,19 +344,76 @@ class NodeImpl {
 
   ~NodeImpl() {
     executor_.stop(executor_.exit_code());
+    run_stop_hooks();  // if spin() never ran
+    // The entities first: only then can no DDS thread call a listener any more, and the listeners
+    // (owned by readers_) may go. The signal thread last, so that its stop deadline also covers a
+    // teardown that hangs.
+    dds_.reset();
+    readers_.clear();
     signal_thread_stop_ = true;
     if (signal_thread_.joinable()) signal_thread_.join();
-    readers_.clear();  // after the entities are gone (see DdsEntities' destructor), listeners may go
-    dds_.reset();
+  }
+
+  /// How long a stop may take before the process forces itself out: 80 % of the launcher's stop
+  /// timeout ($CONBE_STOP_TIMEOUT_S, which conbe-launch sets), so that the component's own safe
+  /// exit (its stop hooks) comes before the launcher's SIGKILL; 5 s without a launcher.
+  static std::chrono::milliseconds stop_grace_from_environment() {
+    double s = 5.0;
+    if (const char* env = std::getenv("CONBE_STOP_TIMEOUT_S"); env && *env) {
+      char* end = nullptr;
+      const double v = std::strtod(env, &end);
+      if (end && *end == '\0' && v > 0) s = 0.8 * v;
+    }
+    return std::chrono::milliseconds(static_cast<int64_t>(s * 1000));
   }
 
   void wait_for_signals() {
     const timespec tick{0, 100'000'000};
+    std::optional<std::chrono::steady_clock::time_point> stop_since;
     while (!signal_thread_stop_) {
       const int sig = sigtimedwait(&stop_signals_, nullptr, &tick);
-      if (sig == SIGINT || sig == SIGTERM) {
-        log_.info("received ", sig == SIGINT ? "SIGINT" : "SIGTERM", ", shutting down");
+      if ((sig == SIGINT || sig == SIGTERM) && !stop_since) {
+        // Stop first, log second: the log may be a pipe nobody reads any more.
         executor_.stop(0);
+        stop_since = std::chrono::steady_clock::now();
+        log_.info("received ", sig == SIGINT ? "SIGINT" : "SIGTERM", ", shutting down");
+      }
+      if (stop_since && std::chrono::steady_clock::now() - *stop_since > stop_grace_) force_exit();
+    }
+  }
+
+  /// The stop did not finish in time (a callback or a DDS call that does not return): run the stop
+  /// hooks (unless the spin thread already runs them) and leave without unwinding anything.
+  [[noreturn]] void force_exit() {
+    run_stop_hooks();
+    log_.error("did not stop within ", stop_grace_.count() / 1000.0,
+               " s of the signal (a callback or the DDS teardown is stuck): forcing the exit");
+    ::_exit(kForcedExitCode);
+  }
+
+  void add_stop_hook(std::function<void()> hook) {
+    std::lock_guard lock(mutex_);
+    stop_hooks_.push_back(std::move(hook));
+  }
+
+  /// Runs the stop hooks once, whoever calls first (the spin thread when spin() returns, the
+  /// destructor, or force_exit()).
+  void run_stop_hooks() {
+    // A second caller (the forced exit while the spin thread runs them) waits for the first, so
+    // that _exit never cuts a hook short (hw_dynamixel's park is bounded by its park_timeout_s).
+    std::unique_lock running(stop_hooks_running_, std::defer_lock);
+    if (!running.try_lock_for(std::chrono::seconds(120))) return;
+    if (stop_hooks_started_.exchange(true)) return;
+    std::vector<std::function<void()>> hooks;
+    {
+      std::lock_guard lock(mutex_);
+      hooks = stop_hooks_;
+    }
+    for (auto& hook : hooks) {
+      try {
+        hook();
+      } catch (const std::exception& e) {
+        log_.error("stop hook failed: ", e.what());
       }
     }
   }
@@ -379,14 +445,24 @@ class NodeImpl {
 
   /// New samples: once spin() runs, they are taken at once on the DDS thread that announced them
   /// (saving a thread hop per message), one callback at a time under callback_mutex_. Before
-  /// spin(), or when this thread is already inside a callback (a local write delivered
-  /// synchronously), the spin thread takes them instead.
+  /// spin(), when this thread is already inside a callback (a local write delivered
+  /// synchronously), or when another callback runs, the spin thread takes them instead.
+  ///
+  /// Never wait for callback_mutex_ here: Fast DDS calls this listener with the reader's own mutex
+  /// held, and the spin thread, holding callback_mutex_, may be taking from that same reader
+  /// (take_next_sample locks its mutex). Waiting was the replay stall of issue 13: the UDP receive
+  /// thread held the motivation reader and waited for callback_mutex_, the spin thread held
+  /// callback_mutex_ and waited for the motivation reader, for ever (and spin() never saw SIGTERM).
   void on_ready(size_t source) {
     if (!spinning_.load() || callback_owner_.load() == std::this_thread::get_id()) {
       executor_.notify_ready(source);
       return;
     }
-    std::lock_guard lock(callback_mutex_);
+    std::unique_lock lock(callback_mutex_, std::try_to_lock);
+    if (!lock.owns_lock()) {
+      executor_.notify_ready(source);
+      return;
+    }
     callback_owner_ = std::this_thread::get_id();
     drain(source);
     callback_owner_ = std::thread::id();
@@ -404,6 +480,7 @@ class NodeImpl {
       callback_owner_ = std::thread::id();
     }
     spinning_ = false;
+    run_stop_hooks();
     return executor_.exit_code();
   }
 
@@ -474,6 +551,11 @@ class NodeImpl {
   std::vector<std::shared_ptr<WriterImpl>> writers_;
   std::vector<std::unique_ptr<ReaderEntry>> readers_;
   std::unique_ptr<DdsEntities> dds_;  // declared last: destroyed first, before listeners
+
+  std::vector<std::function<void()>> stop_hooks_;  // guarded by mutex_
+  std::atomic<bool> stop_hooks_started_{false};
+  std::timed_mutex stop_hooks_running_;
+  std::chrono::milliseconds stop_grace_{5000};
 
   sigset_t stop_signals_{};
   std::atomic<bool> signal_thread_stop_{false};
@@ -550,6 +632,7 @@ void Node::set_value(const std::string& key, double value) {
 }
 
 int Node::spin() { return impl_->spin(); }
+void Node::on_stop(std::function<void()> hook) { impl_->add_stop_hook(std::move(hook)); }
 void Node::shutdown(int exit_code) { impl_->executor_.stop(exit_code); }
 bool Node::ok() const { return !impl_->executor_.stopped(); }
 

@@ -113,6 +113,7 @@ struct DriverStats {
   uint64_t watchdog_trips = 0;
   uint64_t faults_torque_off = 0;
   uint64_t vanish_events = 0;
+  uint64_t late_answers = 0;   // timeouts in a row, but a PING with the start-up margin was answered
   double last_cycle_s = 0.0;
 };
 
@@ -176,6 +177,7 @@ class Driver {
   [[nodiscard]] TxResult write_goals(bool carried_new_target);
   void check_watchdog(Clock::time_point now);
   [[nodiscard]] TxResult read_state(Joint& j);
+  [[nodiscard]] bool answers_with_wide_margin(Joint& j);
   void torque_off(Joint& j, TorqueOffReason why);
   [[nodiscard]] bool torque_on(Joint& j);
   void event(const std::string& text);
@@ -207,8 +209,9 @@ class Driver {
   mutable std::mutex mutex_;  // guards pending_, pending_latency_, events_, target counters
   std::vector<Pending> pending_;
   std::vector<LatencySample> pending_latency_;
-  static constexpr size_t kRecentFrames = 64;
-  std::deque<int64_t> recent_frames_;  // source_publish_time_ns of the frames already counted
+  // Per joint, the source_publish_time_ns of the newest frame counted: a frame counts once, however
+  // often (and after however many other frames) motion resends targets derived from it.
+  std::vector<int64_t> newest_counted_frame_ns_;
   std::vector<std::string> events_;
   std::vector<LatencySample> in_flight_latency_;  // cycle thread: frames whose goals go out next
   std::atomic<bool> new_targets_{false};
