@@ -17,8 +17,21 @@ seed: 2
 # columns into liking phases (alert while approaching the green ball); see docs/expression.md.
 factor_gain: 2.0
 
-# none: the factors as cognition gives them (thesis); minmax: b and e each stretched per frame to [0, 1].
-factor_scaling: none
+# none: the factors as cognition gives them; minmax: b and e each stretched per frame to [0, 1] by the
+# thesis's min-max normalisation (4-25, 4-26) before (4-34). Our default minmax (issue 12): an input far
+# from every pattern of Table A.1 (two objects in view, a falling motivation) gives factors of ~1e-5 to
+# 1e-3 whose differences in (4-34) vanish, and C stays q' (Alert (blue) was picked with the green ball
+# nearer); stretched, the behavior nearest to the input still leads. (The emotion keeps none: see
+# emotion.yaml and docs/expression.md.)
+factor_scaling: minmax
+
+# true: a behavior directed at an object (interest/approach/catch green, alert/avoid blue, interest/alert
+# flesh) is selectable only while its colour is in the hand camera (its pixel ratio of Table 4.3 > 0):
+# Table 4.2 names each behavior by its object and §4.1.1.3 performs the liking (disliking) behavior
+# when the robot recognizes the green (blue) object. Look around (green/blue) is the search and stays
+# selectable, except look around of one colour while only the other is in view. Issue 12: without it a
+# diffuse Emotion_{k+1} selected Alert (blue) during a slow approach of the green ball.
+object_gate: true
 
 # frames (per input) kept while waiting for the partner of the exact join on seq.
 join_capacity: 64

@@ -57,8 +57,11 @@ motivation_slope_range: [0.0, 50.0]
 green_ratio_range: [0.0, 0.6]
 # blue pixel ratio; the blue object 30 cm away covers 0.11 (Blue 0.27: Alert/Fear), 15 cm 0.31 (0.78: Avoid/Disgust).
 blue_ratio_range: [0.0, 0.4]
-# flesh pixel ratio; Table A.1's flesh classes have Flesh 0.2 (a face or hand covering 10 % of the image).
-flesh_ratio_range: [0.0, 0.5]
+# flesh pixel ratio; x_max of (4-25) is the largest flesh share a person gives the hand camera: a face at
+# arm's length covers about 4 % of it (issue 12: 0.044), i.e. Flesh 0.29, past Table A.1's flesh classes'
+# 0.2, so the person phase of Experiment II reads Interest (flesh) (with [0, 0.5] it read 0.09, nearest
+# to Look around (green)'s 0.01). Table A.1's 0.2 is a face covering 3 % of the image.
+flesh_ratio_range: [0.0, 0.15]
 
 # --- topics
 # colour features joined with motivation: the hand camera, whose frames the dopamine and motivation

@@ -1,7 +1,7 @@
 # Behavior selection (§4.3.2, 4-32..4-34).
 # conbe_behavior: the pure library. conbe_behavior_config: reading bringup/config/behavior.yaml.
 # conbe-behavior: the process.
-add_library(conbe_behavior STATIC src/behavior_transition.cpp src/behavior_model.cpp)
+add_library(conbe_behavior STATIC src/behavior_transition.cpp src/behavior_model.cpp src/object_gate.cpp)
 target_include_directories(conbe_behavior PUBLIC include)
 target_link_libraries(conbe_behavior PUBLIC conbe_emotion)
 

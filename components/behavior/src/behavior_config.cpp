@@ -12,6 +12,7 @@ void declare_behavior_parameters(rt::Parameters& params) {
   params.integer("seed", 2, 0, 9.007199254740992e15, "", "seed of the sampler (selection: sample)");
   params.number("factor_gain", 1.0, 0.0, 10.0, "", "gain of (b_X - e_j) in (4-34); 1 in the thesis");
   params.choice("factor_scaling", "none", {"none", "minmax"}, "none: factors as given; minmax: b and e each stretched to [0, 1] per frame");
+  params.flag("object_gate", true, "select only behaviors whose object is in the hand camera (Table 4.2, §4.1.1.3); look around always");
   params.integer("join_capacity", 64, 1, 100000, "frames", "samples kept per input while waiting for the partner of the join");
   params.section("q_prime", true, "q'1..q'54: initial C of (4-33), q_prime.<emotion>.<behavior>; each <emotion> sums to 1");
 }
@@ -27,6 +28,7 @@ BehaviorModelConfig behavior_model_config(const rt::Parameters& params) {
   config.factor_scaling = scaling;
   config.seed = static_cast<uint64_t>(params.get_int("seed"));
   config.factor_gain = params.get_double("factor_gain");
+  config.object_gate = params.get_bool("object_gate");
   config.q_prime = emotion::read_named_columns<kBehaviorCount, emotion::kEmotionCount>(
       params.get_section("q_prime"), emotion::kEmotionNames, kBehaviorNames);
   return config;

@@ -17,7 +17,8 @@ BehaviorModel::BehaviorModel(BehaviorModelConfig config)
   }
 }
 
-BehaviorStep BehaviorModel::step(const EmotionVector& emotion, const BehaviorVector& b, const EmotionVector& e) {
+BehaviorStep BehaviorModel::step(const EmotionVector& emotion, const BehaviorVector& b, const EmotionVector& e,
+                                 const ObjectsInView& in_view) {
   const BehaviorVector b_used = emotion::scale_factors(b, config_.factor_scaling);
   const EmotionVector e_used = emotion::scale_factors(e, config_.factor_scaling);
   c_ = behavior_transition_matrix(config_.q_prime, b_used, e_used, config_.factor_gain);  // eq. 4-34
@@ -28,6 +29,7 @@ BehaviorStep BehaviorModel::step(const EmotionVector& emotion, const BehaviorVec
   } else {
     out.probabilities = emotion::to_probabilities(b_used);  // without Markov model (§4.5.2)
   }
+  if (config_.object_gate) out.probabilities = gate(out.probabilities, in_view);
   ++step_;
   out.selected = static_cast<BehaviorClass>(selector_.select(out.probabilities));
   out.step = step_;

@@ -46,7 +46,10 @@ struct BehaviorProcess {
       e[i] = factors.affective()[i];
     }
     for (std::size_t i = 0; i < beh::kBehaviorCount; ++i) b[i] = factors.behavioral()[i];
-    const beh::BehaviorStep step = model.step(p, b, e);
+    // Green, Blue, Flesh of Table 4.3 (som_input 4..6): the colour's pixel ratio is above zero.
+    const beh::ObjectsInView in_view{factors.som_input()[4] > 0.0, factors.som_input()[5] > 0.0,
+                                     factors.som_input()[6] > 0.0};
+    const beh::BehaviorStep step = model.step(p, b, e, in_view);
     BehaviorState out;
     out.frame(factors.frame());
     for (std::size_t i = 0; i < beh::kBehaviorCount; ++i) out.probabilities()[i] = step.probabilities[i];

@@ -30,9 +30,14 @@ int main(int argc, char** argv) {
   app.add_option("--start-distance", o.start_distance_cm, "cm, where the object enters the hand camera's view");
   app.add_option("--grasp-distance", o.grasp_distance_cm, "cm, condition 1: distance of the held ball");
   app.add_option("--near-distance", o.near_distance_cm, "cm, condition 2: closest approach");
+  app.add_option("--scenario", o.scenario, "instead of the condition: empty, two_objects, person, slow_approach (docs/dataset.md)");
+  app.add_option("--blur", o.blur_sigma_px, "gaussian blur sigma, px at full resolution")->check(CLI::Range(0.0, 50.0));
+  app.add_option("--ball-scale", o.ball_scale, "green ball's apparent diameter / the calibration ball's")->check(CLI::Range(0.1, 3.0));
+  app.add_option("--occlusion", o.occlusion, "fraction of the green ball's width hidden")->check(CLI::Range(0.0, 0.9));
+  app.add_option("--face-ratio", o.face_ratio, "person: the face's share of the hand camera's pixels")->check(CLI::Range(0.001, 0.4));
   app.add_option("--format", format, "avi (MJPG) or png (lossless sequence)")->check(CLI::IsMember({"avi", "png"}));
   CLI11_PARSE(app, argc, argv);
-  if (name.empty()) name = "condition" + std::to_string(o.condition);
+  if (name.empty()) name = o.scenario.empty() ? "condition" + std::to_string(o.condition) : o.scenario;
   try {
     const long frames = conbe::dataset::generate_dataset(
         o, out, name, format == "png" ? conbe::dataset::FrameFormat::Png : conbe::dataset::FrameFormat::Avi);

@@ -12,9 +12,14 @@ long generate_dataset(const ScenarioOptions& options, const std::string& folder,
   check(options);
   DatasetWriter writer(folder, name, format);
   std::ostringstream d;
-  d << "synthetic condition " << options.condition << " (thesis experiment " << (options.condition == 1 ? "I" : "II")
-    << "), seed " << options.seed << ", noise " << options.noise_sigma << ", lighting " << options.lighting_amplitude
-    << ", distractors " << (options.distractors ? "on" : "off");
+  if (options.scenario.empty()) {
+    d << "synthetic condition " << options.condition << " (thesis experiment " << (options.condition == 1 ? "I" : "II") << ")";
+  } else {
+    d << "synthetic scenario " << options.scenario << " (issue 12)";
+  }
+  d << ", seed " << options.seed << ", noise " << options.noise_sigma << ", lighting " << options.lighting_amplitude
+    << ", distractors " << (options.distractors ? "on" : "off") << ", blur " << options.blur_sigma_px << ", ball scale "
+    << options.ball_scale << ", occlusion " << options.occlusion;
   writer.set_description(d.str());
   const long frames = std::lround(std::floor(options.duration_s * options.rate_hz));
   for (const char* camera : {"head", "hand"})

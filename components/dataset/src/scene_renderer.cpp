@@ -102,16 +102,56 @@ void render_hand(const ScenarioOptions& o, const SceneState& s, Canvas& canvas, 
     canvas.box({0.06 * w, 0.75 * h, 0.12 * w, 0.16 * h}, 55.0, 0.8, 0.8, 0.7, kOther);   // yellow: no class
     canvas.box({0.87 * w, 0.79 * h, 0.09 * w, 0.14 * h}, 300.0, 0.7, 0.75, 0.65, kOther); // magenta: no class
   }
+  const auto blue_box = [&](const ObjectPose& b) {
+    const double area = area_full_px(o, b.distance_cm);
+    const double bw = std::sqrt(area * 1.3), bh = area / bw;  // a box, 1.3:1
+    canvas.box({b.x_px - bw / 2, b.y_px - bh / 2, bw, bh}, 220.0, 0.75, 0.75, 0.55, static_cast<uint8_t>(ColorClass::Blue));
+    out.blue_distance_cm = b.distance_cm;
+  };
+  if (s.hand_face.visible) {
+    // A face (hue 20 deg, S 42 %, as the head camera's person) filling face_ratio of the image, with
+    // dark eyes and mouth (no class): the person phase of Experiment II (§4.4.2).
+    const double rx = std::sqrt(o.face_ratio * w * h / (1.25 * std::numbers::pi));  // pi rx ry = face_ratio w h
+    const double ry = 1.25 * rx;
+    const double fx = s.hand_face.x_px, fy = s.hand_face.y_px;
+    canvas.fill(cv::Rect(static_cast<int>(fx - rx) - 1, static_cast<int>(fy - ry) - 1, static_cast<int>(2 * rx) + 3,
+                         static_cast<int>(2 * ry) + 3),
+                20.0, 0.42, 0.65, 0.9, static_cast<uint8_t>(ColorClass::Flesh), [&](int x, int y) {
+                  const double dx = (x - fx) / rx, dy = (y - fy) / ry;
+                  const double d2 = dx * dx + dy * dy;
+                  return d2 > 1.0 ? -1.0 : 1.0 - d2;
+                });
+    for (double ex : {-0.4, 0.4}) {
+      const cv::Point centre(static_cast<int>(fx + ex * rx), static_cast<int>(fy - 0.2 * ry));
+      const cv::Size axes(static_cast<int>(0.15 * rx), static_cast<int>(0.08 * ry));
+      cv::ellipse(canvas.bgr, centre, axes, 0, 0, 360, cv::Scalar(30, 30, 30), cv::FILLED);
+      cv::ellipse(canvas.classes, centre, axes, 0, 0, 360, cv::Scalar(kOther), cv::FILLED);
+    }
+    const cv::Point mouth(static_cast<int>(fx), static_cast<int>(fy + 0.45 * ry));
+    const cv::Size mouth_axes(static_cast<int>(0.35 * rx), static_cast<int>(0.08 * ry));
+    cv::ellipse(canvas.bgr, mouth, mouth_axes, 0, 0, 360, cv::Scalar(30, 30, 30), cv::FILLED);
+    cv::ellipse(canvas.classes, mouth, mouth_axes, 0, 0, 360, cv::Scalar(kOther), cv::FILLED);
+  }
+  if (s.hand_blue.visible) blue_box(s.hand_blue);
   const ObjectPose& p = s.hand_object;
   if (!p.visible) return;
-  const double area = area_full_px(o, p.distance_cm);
-  if (o.condition == 1) {
-    canvas.ball(p.x_px, p.y_px, std::sqrt(area / std::numbers::pi), 120.0, 0.7, static_cast<uint8_t>(ColorClass::Green));
+  if (s.hand_object_green) {
+    // ball_scale: a ball of another size (or a camera of another focal length) than the one (4-8, 4-9)
+    // were fitted to; 1 covers exactly the pixel count of its distance.
+    const double r = std::sqrt(area_full_px(o, p.distance_cm) / std::numbers::pi) * o.ball_scale;
+    canvas.ball(p.x_px, p.y_px, r, 120.0, 0.7, static_cast<uint8_t>(ColorClass::Green));
+    if (o.occlusion > 0.0) {
+      // A grey occluder (a sleeve, an arm: no class) hides the left part of the ball.
+      const int x0 = static_cast<int>(std::floor(p.x_px - r)) - 2;
+      const int x1 = static_cast<int>(std::lround(p.x_px - r + 2.0 * r * o.occlusion));
+      const cv::Rect occluder = cv::Rect(x0, static_cast<int>(p.y_px - r) - 3, std::max(0, x1 - x0),
+                                         static_cast<int>(2 * r) + 6) & cv::Rect(0, 0, w, h);
+      canvas.neutral(occluder, 95);
+      canvas.classes(occluder).setTo(kOther);
+    }
     out.green_distance_cm = p.distance_cm;
   } else {
-    const double bw = std::sqrt(area * 1.3), bh = area / bw;  // a box, 1.3:1
-    canvas.box({p.x_px - bw / 2, p.y_px - bh / 2, bw, bh}, 220.0, 0.75, 0.75, 0.55, static_cast<uint8_t>(ColorClass::Blue));
-    out.blue_distance_cm = p.distance_cm;
+    blue_box(p);
   }
 }
 
@@ -154,7 +194,7 @@ void render_head(const ScenarioOptions& o, const SceneState& s, Canvas& canvas) 
     if (s.hand_object.visible) {
       const double ox = x_of(face_az - 0.2), oy = 0.72 * h;
       const double grow = std::clamp((o.start_distance_cm - s.hand_object.distance_cm) / o.start_distance_cm, 0.0, 1.0);
-      if (o.condition == 1) {
+      if (s.hand_object_green) {
         canvas.ball(ox, oy, 0.035 * w * (1.0 + 0.5 * grow), 120.0, 0.7, static_cast<uint8_t>(ColorClass::Green));
       } else {
         const double side = 0.07 * w * (1.0 + 0.5 * grow);
@@ -185,6 +225,8 @@ RenderedFrame render_frame(const ScenarioOptions& o, const std::string& camera, 
   } else {
     render_head(o, s, canvas);
   }
+  // Optics blur the scene before the sensor adds its noise.
+  if (o.blur_sigma_px > 0.0) cv::GaussianBlur(out.bgr, out.bgr, cv::Size(0, 0), o.blur_sigma_px);
   // Lighting: one gain for the whole frame (hue and saturation unchanged), then sensor noise.
   const double gain = 1.0 + o.lighting_amplitude * std::sin(2.0 * std::numbers::pi * t_s / o.lighting_period_s);
   if (gain != 1.0 || o.noise_sigma > 0.0) {

@@ -19,6 +19,16 @@ void DopamineResponse::trigger(int64_t t_ns, const StimulusVariables& stimulus) 
   rise_end_ns_ = t_ns + static_cast<int64_t>(std::llround(peak_time_s(stimulus.omega_n_rad_s, stimulus.zeta) * 1e9));  // eqs. 4-5, 4-6
 }
 
+void DopamineResponse::set_time_constant(int64_t t_ns, double t_c_s) {
+  advance(t_ns);
+  if (phase_ == Phase::Falling) {
+    y_peak_ = state_.y;
+    fall_start_ns_ = t_ns;
+    state_.dy_per_s = -state_.y / t_c_s;
+  }
+  stimulus_.t_c_s = t_c_s;
+}
+
 double DopamineResponse::advance(int64_t t_ns) {
   if (!t_ns_ || t_ns < *t_ns_) {
     t_ns_ = t_ns;

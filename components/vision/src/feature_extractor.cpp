@@ -3,6 +3,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 namespace conbe::vision {
@@ -10,6 +11,9 @@ namespace conbe::vision {
 FeatureExtractor::FeatureExtractor(VisionConfig config) : config_(config), segmenter_(config_.thresholds) {
   if (config_.width_px <= 0 || config_.height_px <= 0)
     throw std::invalid_argument("vision: width_px and height_px must be positive");
+  if (config_.opening_px < 1) throw std::invalid_argument("vision: opening_px must be >= 1");
+  if (config_.opening_px > 1)
+    kernel_ = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(config_.opening_px, config_.opening_px));
 }
 
 void FeatureExtractor::reset() {
@@ -36,6 +40,14 @@ FrameFeatures FeatureExtractor::process(const cv::Mat& bgr) {
   for (ColorClass c : kAllColorClasses) {
     ClassFeatures& f = out.of(c);
     cv::compare(labels_, cv::Scalar(static_cast<double>(index(c))), mask_, cv::CMP_EQ);
+    if (!kernel_.empty()) {
+      // An opening (erode, then dilate) removes what no opening_px square fits in: the specks that
+      // sensor noise puts in a class (a few px classed green or flesh on a grey wall) never reach
+      // the labeling, the pixel ratios of Table 4.3 or "first seen" of §4.1.2.5. Objects keep
+      // their shape (what survives the erosion is grown back).
+      cv::morphologyEx(mask_, opened_, cv::MORPH_OPEN, kernel_, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+      cv::swap(mask_, opened_);
+    }
     f.pixel_count = cv::countNonZero(mask_);
     f.ratio = f.pixel_count / total_px;
     if (f.pixel_count > 0) f.blobs = labeler_.label(mask_, config_.min_blob_area_px, config_.max_blobs);
@@ -43,10 +55,18 @@ FrameFeatures FeatureExtractor::process(const cv::Mat& bgr) {
     auto& previous = previous_centroid_px_[index(c)];
     if (f.present) {
       const Blob& largest = f.blobs.front();
-      // eqs. 4-8, 4-9, on the largest blob scaled to the calibration resolution.
+      // eqs. 4-8, 4-9, on the largest blob scaled to the calibration resolution. (4-8, 4-9) were fitted
+      // to the pixels of the whole ball (Fig. 4-16); a blob that covers much less of its circle
+      // (Figs. 4-8/4-9: the radius from the larger side of the box) is the ball partly hidden (held in
+      // the hand, behind something, cut by the image border), and its circle's area is the ball's.
+      const double circle_px = std::numbers::pi * largest.radius_px * largest.radius_px;
+      const double pixel_px = largest.area_px < config_.circle_fill_max * circle_px ? circle_px : largest.area_px;
       f.feeling_distance_cm = feeling_distance_cm(
-          area_at_calibration_px(largest.area_px, config_.width_px, config_.height_px, config_.feeling_distance),
+          area_at_calibration_px(pixel_px, config_.width_px, config_.height_px, config_.feeling_distance),
           config_.feeling_distance);
+      // The pixels of Table 4.3 likewise count the hidden part of that ball (a held ball is still
+      // the ball at the palm: Catch, not Approach); pixel_count stays what the camera saw.
+      f.ratio = (f.pixel_count - largest.area_px + pixel_px) / total_px;
       const cv::Point2d centroid(largest.centroid_x_px, largest.centroid_y_px);
       f.moved = previous.has_value() && std::hypot(centroid.x - previous->x, centroid.y - previous->y) >
                                             config_.moved_threshold_px;

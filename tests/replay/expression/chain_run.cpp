@@ -10,6 +10,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 namespace conbe::replay_tests {
 
@@ -72,6 +73,66 @@ bool chain_built() {
   return true;
 }
 
+namespace {
+
+std::optional<std::vector<report::TimelineRow>> timeline_of(const fs::path& dataset, const std::string& run_name,
+                                                            const std::string& mode, fs::file_time_type newest,
+                                                            std::string& error) {
+  const fs::path out = cache_dir() / (run_name + "_" + mode);
+  const fs::path csv = out / "timeline.csv";
+  if (!fresh(csv, newest) || fs::last_write_time(csv) < fs::last_write_time(dataset / "manifest.yaml")) {
+    fs::remove_all(out);
+    if (!run({testing::bin("conbe-report"), "--params", std::string(CONBE_SOURCE_DIR) + "/bringup/config/report.yaml",
+              "dataset:=" + dataset.string(), "output_dir:=" + out.string(), "mode:=" + mode},
+             std::chrono::seconds(600), error)) {
+      return std::nullopt;
+    }
+  }
+  std::ifstream in(csv);
+  return report::read_timeline_csv(in, csv.string());
+}
+
+std::string joined(const std::vector<std::string>& args) {
+  std::string s;
+  for (const auto& a : args) s += a + "\n";
+  return s;
+}
+
+/// Writes the dataset `name` with `args` unless the cached one has the same arguments and is newer
+/// than the generator. Call with the cache lock held.
+bool ensure_dataset(const fs::path& dataset, const std::vector<std::string>& args, std::string& error) {
+  const fs::path stamp = dataset / "generator_args.txt";
+  std::string previous;
+  if (std::ifstream in(stamp); in) previous.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  if (previous == joined(args) && fresh(dataset / "manifest.yaml", fs::last_write_time(testing::bin("conbe-dataset"))))
+    return true;
+  fs::remove_all(dataset);
+  std::vector<std::string> argv{testing::bin("conbe-dataset"), "--out", dataset.string()};
+  argv.insert(argv.end(), args.begin(), args.end());
+  if (!run(argv, std::chrono::seconds(300), error)) return false;
+  std::ofstream(stamp) << joined(args);
+  return true;
+}
+
+}  // namespace
+
+std::string generated_dataset(const std::string& name, const std::vector<std::string>& dataset_args, std::string& error) {
+  fs::create_directories(cache_dir());
+  FileLock lock(cache_dir() / "lock");
+  const fs::path dataset = cache_dir() / name;
+  return ensure_dataset(dataset, dataset_args, error) ? dataset.string() : std::string();
+}
+
+std::optional<std::vector<report::TimelineRow>> dataset_timeline(const std::string& name,
+                                                                 const std::vector<std::string>& dataset_args,
+                                                                 const std::string& mode, std::string& error) {
+  fs::create_directories(cache_dir());
+  FileLock lock(cache_dir() / "lock");
+  const fs::path dataset = cache_dir() / name;
+  if (!ensure_dataset(dataset, dataset_args, error)) return std::nullopt;
+  return timeline_of(dataset, name, mode, newest_input(), error);
+}
+
 std::optional<std::vector<report::TimelineRow>> chain_timeline(int condition, const std::string& mode, std::string& error) {
   fs::create_directories(cache_dir());
   FileLock lock(cache_dir() / "lock");
@@ -84,26 +145,11 @@ std::optional<std::vector<report::TimelineRow>> chain_timeline(int condition, co
 #endif
   // a dataset depends on the generator only
   if (dataset.parent_path() == cache_dir() &&
-      !fresh(dataset / "manifest.yaml", fs::last_write_time(testing::bin("conbe-dataset")))) {
-    fs::remove_all(dataset);
-    if (!run({testing::bin("conbe-dataset"), "--out", dataset.string(), "--condition", std::to_string(condition),
-              "--duration", "20", "--seed", std::to_string(condition)},
-             std::chrono::seconds(300), error)) {
-      return std::nullopt;
-    }
+      !ensure_dataset(dataset, {"--condition", std::to_string(condition), "--duration", "20", "--seed", std::to_string(condition)},
+                      error)) {
+    return std::nullopt;
   }
-  const fs::path out = cache_dir() / ("condition" + std::to_string(condition) + "_" + mode);
-  const fs::path csv = out / "timeline.csv";
-  if (!fresh(csv, newest) || fs::last_write_time(csv) < fs::last_write_time(dataset / "manifest.yaml")) {
-    fs::remove_all(out);
-    if (!run({testing::bin("conbe-report"), "--params", std::string(CONBE_SOURCE_DIR) + "/bringup/config/report.yaml",
-              "dataset:=" + dataset.string(), "output_dir:=" + out.string(), "mode:=" + mode},
-             std::chrono::seconds(600), error)) {
-      return std::nullopt;
-    }
-  }
-  std::ifstream in(csv);
-  return report::read_timeline_csv(in, csv.string());
+  return timeline_of(dataset, "condition" + std::to_string(condition), mode, newest, error);
 }
 
 }  // namespace conbe::replay_tests

@@ -20,4 +20,13 @@ namespace conbe::replay_tests {
 [[nodiscard]] std::optional<std::vector<report::TimelineRow>> chain_timeline(int condition, const std::string& mode,
                                                                              std::string& error);
 
+/// The dataset `name` that `conbe-dataset --out DIR <dataset_args>` writes (cached, redone when the
+/// generator or the arguments change); empty with a message in `error` when it failed.
+[[nodiscard]] std::string generated_dataset(const std::string& name, const std::vector<std::string>& dataset_args,
+                                            std::string& error);
+
+/// The timeline of that dataset (cached like the conditions').
+[[nodiscard]] std::optional<std::vector<report::TimelineRow>> dataset_timeline(
+    const std::string& name, const std::vector<std::string>& dataset_args, const std::string& mode, std::string& error);
+
 }  // namespace conbe::replay_tests

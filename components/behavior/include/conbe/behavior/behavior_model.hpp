@@ -3,11 +3,13 @@
 //
 //   C_k+1        = update of q' by the behavioral factors b and affective factors e   (4-34)
 //   Behavior_k+1 = C_k+1 * Emotion_k+1                                                 (4-32)
-//   selected     = argmax or seeded sample of Behavior_k+1
+//   gated        = Behavior_k+1 without the behaviors whose object is not in view (object_gate.hpp)
+//   selected     = argmax or seeded sample of the gated Behavior_k+1
 //
 // In Direct mode ("without Markov model", Verification II) Behavior_k+1 = b / sum(b).
 
 #include "conbe/behavior/behavior_transition.hpp"
+#include "conbe/behavior/object_gate.hpp"
 #include "conbe/emotion/expression_mode.hpp"
 #include "conbe/emotion/factor_scaling.hpp"
 #include "conbe/emotion/selection.hpp"
@@ -23,6 +25,7 @@ struct BehaviorModelConfig {
   uint64_t seed = 2;
   double factor_gain = 1.0;  // gain of (b_X - e_j) in (4-34); 1 in the thesis
   emotion::FactorScaling factor_scaling = emotion::FactorScaling::None;  // applied to b and to e, each on its own
+  bool object_gate = false;  // select only behaviors whose object is in view (object_gate.hpp; behavior.yaml: true)
 };
 
 struct BehaviorStep {
@@ -37,8 +40,10 @@ class BehaviorModel {
   explicit BehaviorModel(BehaviorModelConfig config);
 
   /// `emotion` is Emotion_{k+1} (a probability vector, renormalised here); `b` and `e` the factors
-  /// of the same frame (each in [0, 1]; clamped).
-  BehaviorStep step(const EmotionVector& emotion, const BehaviorVector& b, const EmotionVector& e);
+  /// of the same frame (each in [0, 1]; clamped); `in_view` what the hand camera shows (used with
+  /// object_gate).
+  BehaviorStep step(const EmotionVector& emotion, const BehaviorVector& b, const EmotionVector& e,
+                    const ObjectsInView& in_view = {});
 
   [[nodiscard]] const BehaviorMatrix& transition() const { return c_; }
   [[nodiscard]] uint64_t steps() const { return step_; }

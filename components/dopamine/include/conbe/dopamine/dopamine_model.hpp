@@ -11,10 +11,14 @@
 //     3. unmoved (centroid moved <= the vision threshold)      -> 20, 15, 0.05
 //     4. a ball (BallShape) even while it moves                -> 20, 15, 0.05
 //     otherwise (a moving non-ball): no trigger, the waveform runs its course and falls.
-//   disliking object (blue), every frame it is present:
-//     with green present: Ratio of GtoB (4-17) >= 1            -> 20, 15, 0.05
-//                         < 1                                  -> (4-13..4-16), T_c * Ratio (4-18)
-//     alone                                                    -> (4-13..4-16)
+//   disliking object (blue):
+//     alone, every frame it is present                         -> (4-13..4-16)
+//   both in view (issue 12): the nearer object decides, by Ratio of GtoB = Dist Green / Dist Blue (4-17):
+//     >= 1 (blue nearer): blue every frame                     -> 20, 15, 0.05 ("increasingly created");
+//                         green only by 1 and 2, with T_c / Ratio (the mirror of 4-18), so it falls
+//     <  1 (green nearer): green as above; blue only when first seen or its distance changed
+//                         -> (4-13..4-16) with T_c * Ratio (4-18), so it falls T_p later with that T_c
+//     (re-triggered every frame, a waveform only rises: T_c of 4-18 could never act)
 // "Feeling dist back" of (4-13) is the distance at which the object was last registered: at first
 // sight and at every registered change (the threshold keeps pixel noise from counting as motion).
 

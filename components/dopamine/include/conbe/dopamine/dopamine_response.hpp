@@ -22,6 +22,9 @@ class DopamineResponse {
  public:
   /// Starts (or restarts) the rise at `t_ns` with `stimulus`. Call advance(t_ns) first.
   void trigger(int64_t t_ns, const StimulusVariables& stimulus);
+  /// Sets the time constant of the fall (4-7) from `t_ns` on without a new rise: a fall under way
+  /// continues from the value it has reached (no jump), a rise under way will fall with it.
+  void set_time_constant(int64_t t_ns, double t_c_s);
   /// Moves the waveform to `t_ns` (>= the last time) and returns its value.
   double advance(int64_t t_ns);
   void reset();

@@ -1,6 +1,6 @@
 #pragma once
 // The vision pipeline of §4.1.1 for one camera: resize to 80x60 (INTER_CUBIC) first, HSV, the four
-// colour classes, labeling, blobs, feeling distance, moved/unmoved. It keeps the previous frame's
+// colour classes, a morphological opening of each class mask, labeling, blobs, feeling distance, moved/unmoved. It keeps the previous frame's
 // centroids (for "moved"), so use one extractor per camera.
 
 #include "conbe/vision/blob_labeler.hpp"
@@ -34,7 +34,7 @@ class FeatureExtractor {
   VisionConfig config_;
   ColorSegmenter segmenter_;
   BlobLabeler labeler_;
-  cv::Mat small_, hsv_, labels_, mask_;
+  cv::Mat small_, hsv_, labels_, mask_, opened_, kernel_;
   std::array<std::optional<cv::Point2d>, kColorClassCount> previous_centroid_px_;
 };
 

@@ -12,7 +12,8 @@ namespace conbe::vision {
 
 struct ClassFeatures {
   int pixel_count = 0;              // pixels of this class in the whole processed image
-  double ratio = 0.0;               // pixel_count / (width * height)
+  double ratio = 0.0;               // pixel_count / (width * height); a partly hidden largest blob counted as its
+                                    // circle (VisionConfig::circle_fill_max)
   std::vector<Blob> blobs;          // at least min_blob_area_px, largest first, at most max_blobs
   bool present = false;             // !blobs.empty()
   double feeling_distance_cm = 0.0; // eqs. 4-8, 4-9 of the largest blob; 0 when absent

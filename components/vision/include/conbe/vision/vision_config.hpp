@@ -21,6 +21,10 @@ struct VisionConfig {
       {160.0, 240.0, 39.0, 39.0},  // blue,  Table 4.1
   }};
   int min_blob_area_px = 4;          // labelled components smaller than this are noise (px at width x height)
+  int opening_px = 3;                // side of the square of the morphological opening of each class mask before
+                                     // counting and labeling, px at width x height (1: none); removes sensor-noise specks
+  double circle_fill_max = 0.85;     // a largest blob covering less of its circle (Figs. 4-8/4-9) than this is taken as
+                                     // partly hidden: its feeling distance uses the circle's area pi r^2 as Pixel
   int max_blobs = 8;                 // blobs reported per class, largest first (Features.idl bound)
   double moved_threshold_px = 1.0;   // largest blob's centroid change that counts as "moved" (px at width x height)
   FeelingDistanceCalibration feeling_distance;

@@ -1,0 +1,29 @@
+#include "conbe/behavior/object_gate.hpp"
+
+namespace conbe::behavior {
+
+bool allowed(BehaviorClass behavior, const ObjectsInView& v) {
+  switch (behavior) {
+    case BehaviorClass::InterestGreen:
+    case BehaviorClass::ApproachGreen:
+    case BehaviorClass::CatchGreen: return v.green;
+    case BehaviorClass::AlertBlue:
+    case BehaviorClass::AvoidBlue: return v.blue;
+    case BehaviorClass::InterestFlesh:
+    case BehaviorClass::AlertFlesh: return v.flesh;
+    case BehaviorClass::LookAroundGreen: return v.green || !v.blue;  // not while only the blue object is in view
+    case BehaviorClass::LookAroundBlue: return v.blue || !v.green;   // not while only the green one is
+  }
+  return true;
+}
+
+BehaviorVector gate(const BehaviorVector& probabilities, const ObjectsInView& in_view) {
+  BehaviorVector out = probabilities;
+  for (std::size_t i = 0; i < kBehaviorCount; ++i) {
+    if (!allowed(static_cast<BehaviorClass>(i), in_view)) out[i] = 0.0;
+  }
+  if (!emotion::clamp_and_normalise(out)) return probabilities;
+  return out;
+}
+
+}  // namespace conbe::behavior
