@@ -22,7 +22,12 @@ BehaviorVector gate(const BehaviorVector& probabilities, const ObjectsInView& in
   for (std::size_t i = 0; i < kBehaviorCount; ++i) {
     if (!allowed(static_cast<BehaviorClass>(i), in_view)) out[i] = 0.0;
   }
-  if (!emotion::clamp_and_normalise(out)) return probabilities;
+  if (emotion::clamp_and_normalise(out)) return out;
+  // Nothing allowed had any probability (the factors drove it to 0): the allowed ones, uniformly.
+  double allowed_count = 0.0;
+  for (std::size_t i = 0; i < kBehaviorCount; ++i) allowed_count += allowed(static_cast<BehaviorClass>(i), in_view) ? 1.0 : 0.0;
+  for (std::size_t i = 0; i < kBehaviorCount; ++i)
+    out[i] = allowed(static_cast<BehaviorClass>(i), in_view) ? 1.0 / allowed_count : 0.0;
   return out;
 }
 

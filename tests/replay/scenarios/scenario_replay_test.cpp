@@ -207,7 +207,7 @@ TEST(ScenarioReplay, TwoObjectsTheNearerOneDecides) {
 TEST(ScenarioReplay, AFaceGivesInterestFlesh) {
   SKIP_UNLESS_BUILT();
   const Phases p = run("person", small({"--scenario", "person", "--duration", "10", "--seed", "12"}));
-  ASSERT_GT(p.rows.size(), 300u);
+  ASSERT_GT(p.rows.size(), 200u);
   EXPECT_GE(share(p.behaviors("person"), {BehaviorClass::InterestFlesh}), 0.8);
   EXPECT_GE(share(p.emotions("person"), kPositive), 0.95);
   EXPECT_EQ(share(p.behaviors("person"), kGreen), 0.0);

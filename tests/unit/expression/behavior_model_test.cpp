@@ -100,3 +100,36 @@ TEST(FrameJoin, BoundsWhatItKeeps) {
 }
 
 }  // namespace
+
+// Issue 12: the object gate (Table 4.2, §4.1.1.3): a behavior whose object is not in view is never
+// selected, whatever the factors and the emotion; looking around always remains.
+TEST(ObjectGate, ABehaviorOfAnAbsentColourIsNeverSelected) {
+  using conbe::behavior::allowed;
+  using conbe::behavior::ObjectsInView;
+  const ObjectsInView green_only{true, false, false}, nothing{false, false, false}, blue_only{false, true, false};
+  EXPECT_TRUE(allowed(BehaviorClass::CatchGreen, green_only));
+  EXPECT_FALSE(allowed(BehaviorClass::AlertBlue, green_only));
+  EXPECT_FALSE(allowed(BehaviorClass::LookAroundBlue, green_only));
+  EXPECT_FALSE(allowed(BehaviorClass::InterestFlesh, green_only));
+  EXPECT_TRUE(allowed(BehaviorClass::LookAroundGreen, nothing));
+  EXPECT_TRUE(allowed(BehaviorClass::LookAroundBlue, nothing));
+  EXPECT_FALSE(allowed(BehaviorClass::ApproachGreen, nothing));
+  EXPECT_FALSE(allowed(BehaviorClass::LookAroundGreen, blue_only));
+  EXPECT_TRUE(allowed(BehaviorClass::AvoidBlue, blue_only));
+
+  BehaviorModelConfig config;
+  config.q_prime = uniform_q();
+  config.object_gate = true;
+  BehaviorModel model(config);
+  BehaviorVector b{};
+  b[index(BehaviorClass::AlertBlue)] = 1.0;  // factors all for alert (blue) ...
+  for (int i = 0; i < 20; ++i) {
+    const auto step = model.step({0, 0, 0, 1, 0, 0}, b, {0, 0, 0, 1, 0, 0}, green_only);  // ... Sadness, green in view
+    EXPECT_NE(step.selected, BehaviorClass::AlertBlue);
+    EXPECT_EQ(step.probabilities[index(BehaviorClass::AlertBlue)], 0.0);
+    EXPECT_EQ(step.probabilities[index(BehaviorClass::LookAroundBlue)], 0.0);
+    double sum = 0.0;
+    for (double p : step.probabilities) sum += p;
+    EXPECT_NEAR(sum, 1.0, 1e-12);
+  }
+}

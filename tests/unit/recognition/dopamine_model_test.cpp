@@ -168,6 +168,27 @@ TEST_F(Model, BothObjectsGreenNearerScalesTc) {
   EXPECT_DOUBLE_EQ(out.stimulus.zeta, 30.0);
 }
 
+// Issue 12: with both in view the nearer object decides (4-17, 4-18): its waveform is sustained, the
+// farther one's falls, so the total takes the nearer one's sign instead of cancelling out.
+TEST_F(Model, TwoObjectsTheNearerDecidesAndTheSignFollowsACrossing) {
+  DopamineOutput out;
+  for (int i = 0; i < 90; ++i) out = frame(seen(15.0, false, true), seen(40.0));  // green nearer
+  EXPECT_GT(out.positive, 0.8);
+  EXPECT_GT(out.negative, -0.05);  // the farther blue fell with T_c x Ratio (4-18)
+  EXPECT_GT(out.total, 0.75);
+  for (int i = 0; i < 90; ++i) out = frame(seen(40.0, false, true), seen(15.0));  // crossed over: blue nearer
+  EXPECT_EQ(out.condition, Condition::BothBlueNearer);
+  EXPECT_LT(out.negative, -0.8);
+  EXPECT_LT(out.positive, 0.05);  // the green's sustaining conditions are the nearer blue's now
+  EXPECT_LT(out.total, -0.75);
+}
+
+TEST_F(Model, FartherBlueTriggersOnlyWhenFirstSeenOrMoved) {
+  EXPECT_EQ(frame(seen(20.0), seen(40.0)).condition, Condition::BothGreenNearer);  // first seen
+  EXPECT_EQ(frame(seen(20.0), seen(40.0)).condition, Condition::LikingUnmoved);    // blue unchanged: no trigger
+  EXPECT_EQ(frame(seen(20.0), seen(38.0)).condition, Condition::BothGreenNearer);  // blue moved 2 cm
+}
+
 TEST_F(Model, PositiveAndNegativeSumToTotal) {
   DopamineOutput out;
   for (int i = 0; i < 90; ++i) out = frame(seen(20.0, false, true), seen(45.0));

@@ -80,3 +80,77 @@ INSTANTIATE_TEST_SUITE_P(Scenarios, AgainstTruth,
                          [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
+
+// Issue 12: an empty room through a noisy camera (sigma 6 and 10 levels, with blur): the opening of
+// each class mask leaves no blob and no pixel of any class in the hand camera.
+TEST(VisionNoise, EmptyRoomWithSensorNoiseHasNoClassPixels) {
+  for (double sigma : {6.0, 10.0}) {
+    ScenarioOptions o;
+    o.scenario = "empty";
+    o.noise_sigma = sigma;
+    o.blur_sigma_px = sigma > 8 ? 1.5 : 0.0;
+    o.seed = 3;
+    conbe::vision::FeatureExtractor fx;
+    for (uint64_t seq = 0; seq < 300; ++seq) {
+      const auto f = fx.process(conbe::dataset::render_frame(o, "hand", seq).bgr);
+      for (ColorClass c : conbe::vision::kAllColorClasses) {
+        EXPECT_FALSE(f.of(c).present) << "sigma " << sigma << " seq " << seq << " " << name(c);
+        EXPECT_EQ(f.of(c).pixel_count, 0) << "sigma " << sigma << " seq " << seq << " " << name(c);
+      }
+    }
+  }
+}
+
+// Without the opening the same noise does make class pixels (the test above is not vacuous).
+TEST(VisionNoise, WithoutTheOpeningNoiseMakesClassPixels) {
+  ScenarioOptions o;
+  o.scenario = "empty";
+  o.noise_sigma = 6.0;
+  o.seed = 3;
+  conbe::vision::VisionConfig config;
+  config.opening_px = 1;
+  conbe::vision::FeatureExtractor fx(config);
+  int noisy = 0;
+  for (uint64_t seq = 0; seq < 300; ++seq) {
+    const auto f = fx.process(conbe::dataset::render_frame(o, "hand", seq).bgr);
+    if (f.of(ColorClass::Green).pixel_count + f.of(ColorClass::Flesh).pixel_count > 0) ++noisy;
+  }
+  EXPECT_GT(noisy, 10);
+}
+
+// A ball half hidden (occlusion 0.5) or clipped reads its true distance from its circle (Figs. 4-8/4-9)
+// within the same tolerance as a whole one, so a held ball reaches the 12 cm grasp range.
+TEST(VisionOcclusion, AHalfHiddenBallReadsItsDistanceFromItsCircle) {
+  ScenarioOptions o;
+  o.condition = 1;
+  o.occlusion = 0.5;
+  o.duration_s = 20.0;
+  conbe::vision::FeatureExtractor fx;
+  int checked = 0;
+  for (uint64_t seq = 100; seq < 600; seq += 7) {
+    const auto frame = conbe::dataset::render_frame(o, "hand", seq);
+    const auto f = fx.process(frame.bgr);
+    const auto& g = f.of(ColorClass::Green);
+    ASSERT_TRUE(g.present) << seq;
+    EXPECT_LT(std::fabs(g.feeling_distance_cm - frame.green_distance_cm), std::max(1.0, 0.05 * frame.green_distance_cm))
+        << "seq " << seq << " truth " << frame.green_distance_cm;
+    if (frame.phase == "grasped") {
+      EXPECT_LT(g.feeling_distance_cm, 12.0) << seq;  // motion.yaml grasp_distance_m
+    }
+    ++checked;
+  }
+  EXPECT_GT(checked, 50);
+}
+
+// The person scenario's face: ~4.2 % of the image in the flesh class, one blob.
+TEST(VisionFace, AFaceInTheHandCameraIsOneFleshBlob) {
+  ScenarioOptions o;
+  o.scenario = "person";
+  o.duration_s = 10.0;
+  conbe::vision::FeatureExtractor fx;
+  const auto f = fx.process(conbe::dataset::render_frame(o, "hand", 150).bgr);
+  const auto& flesh = f.of(ColorClass::Flesh);
+  ASSERT_TRUE(flesh.present);
+  EXPECT_EQ(flesh.blobs.size(), 1u);
+  EXPECT_NEAR(flesh.ratio, 0.042, 0.006);
+}

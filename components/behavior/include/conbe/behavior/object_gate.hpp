@@ -23,8 +23,8 @@ struct ObjectsInView {
 
 [[nodiscard]] bool allowed(BehaviorClass behavior, const ObjectsInView& in_view);
 
-/// `probabilities` with the behaviors `in_view` does not allow set to 0, renormalised (the vector
-/// is returned unchanged if nothing allowed had any probability: the selection then still works).
+/// `probabilities` with the behaviors `in_view` does not allow set to 0, renormalised; uniform over
+/// the allowed ones if none of them had any probability.
 [[nodiscard]] BehaviorVector gate(const BehaviorVector& probabilities, const ObjectsInView& in_view);
 
 }  // namespace conbe::behavior
