@@ -19,7 +19,16 @@ BehaviorModel::BehaviorModel(BehaviorModelConfig config)
 
 BehaviorStep BehaviorModel::step(const EmotionVector& emotion, const BehaviorVector& b, const EmotionVector& e,
                                  const ObjectsInView& in_view) {
-  const BehaviorVector b_used = emotion::scale_factors(b, config_.factor_scaling);
+  // With the gate, a behavior whose object is not in view has no factor either (its class's weights
+  // of 4-27 describe something that is not there), before the scaling: the largest factor among the
+  // allowed behaviors is stretched to 1, not one that can never be selected.
+  BehaviorVector b_in_view = b;
+  if (config_.object_gate) {
+    for (std::size_t i = 0; i < kBehaviorCount; ++i) {
+      if (!allowed(static_cast<BehaviorClass>(i), in_view)) b_in_view[i] = 0.0;
+    }
+  }
+  const BehaviorVector b_used = emotion::scale_factors(b_in_view, config_.factor_scaling);
   const EmotionVector e_used = emotion::scale_factors(e, config_.factor_scaling);
   c_ = behavior_transition_matrix(config_.q_prime, b_used, e_used, config_.factor_gain);  // eq. 4-34
   BehaviorStep out;

@@ -7,7 +7,7 @@ if(TARGET conbe_motion_params)
     LABELS replay)
   # Building the test builds every process of sim.yaml and the datasets it runs on.
   foreach(exe conbe-launch conbe-dxl-sim conbe-hw-dynamixel conbe-eyes conbe-motion conbe-behavior conbe-emotion
-              conbe-cognition conbe-motivation conbe-dopamine conbe-replay)
+              conbe-cognition conbe-motivation conbe-dopamine conbe-replay conbe-dataset)
     if(TARGET ${exe})
       add_dependencies(robot_replay_tests ${exe})
     endif()

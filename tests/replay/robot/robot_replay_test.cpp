@@ -63,13 +63,13 @@ struct RobotRun {
   std::vector<Snapshot> history;  // every dump seen while it ran, then the one written at exit
 };
 
-RobotRun run_robot(int condition) {
+RobotRun run_robot_on(const std::string& dataset) {
   const conbe::testing::TempDir dir;
   const fs::path run_dir = dir.file("run");
   const fs::path dump = run_dir / "dxl_registers.json";
   conbe::testing::Process launch({conbe::testing::bin("conbe-launch"), kSource + "/bringup/sim.yaml", "--run-dir",
                                   run_dir.string(),
-                                  "dataset:=" + kBuild + "/datasets/condition" + std::to_string(condition)});
+                                  "dataset:=" + dataset});
   RobotRun run;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   while (launch.running() && std::chrono::steady_clock::now() < deadline) {
@@ -83,6 +83,8 @@ RobotRun run_robot(int condition) {
   run.output = launch.output();
   return run;
 }
+
+RobotRun run_robot(int condition) { return run_robot_on(kBuild + "/datasets/condition" + std::to_string(condition)); }
 
 cm::MotionConfig shipped_motion_config() {
   conbe::rt::Parameters params;
@@ -105,8 +107,8 @@ cm::ArmAngles arm_angles(const Snapshot& s) {
 
 // The object (green or blue) in the arm's base frame: its first hand-camera row in truth.csv, seen
 // through the hand camera at the home posture.
-Eigen::Vector3d object_from_truth(int condition, const std::string& colour, const cm::MotionConfig& c) {
-  std::ifstream in(kBuild + "/datasets/condition" + std::to_string(condition) + "/truth.csv");
+Eigen::Vector3d object_from_truth_of(const std::string& dataset, const std::string& colour, const cm::MotionConfig& c) {
+  std::ifstream in(dataset + "/truth.csv");
   EXPECT_TRUE(in) << "no truth.csv: build the `datasets` target";
   std::string line;
   std::getline(in, line);
@@ -130,8 +132,12 @@ Eigen::Vector3d object_from_truth(int condition, const std::string& colour, cons
     if (!in_camera) break;
     return cm::to_base(cm::hand_pose(home_angles(c), c.arm), *in_camera);
   }
-  ADD_FAILURE() << "condition " << condition << ": no " << colour << " object in the hand camera's truth";
+  ADD_FAILURE() << dataset << ": no " << colour << " object in the hand camera's truth";
   return Eigen::Vector3d::Zero();
+}
+
+Eigen::Vector3d object_from_truth(int condition, const std::string& colour, const cm::MotionConfig& c) {
+  return object_from_truth_of(kBuild + "/datasets/condition" + std::to_string(condition), colour, c);
 }
 
 std::string describe(const Snapshot& s) {
@@ -199,4 +205,28 @@ TEST(RobotReplay, ConditionTwoTheHandWithdrawsFromTheBlueObjectWithItsFingersOpe
   }
   EXPECT_LT(max_fingers_rad, open_rad) << "the fingers closed on the disliked object";
   EXPECT_LT(run.history.back().present_rad.at("arm_joint7"), open_rad);
+}
+
+// Issue 12: the ball half hidden behind a grey occluder reads its distance from its fitted circle
+// (docs/recognition.md), so the held ball is within the grasp range and the fingers close.
+TEST(RobotReplay, AHalfOccludedBallIsStillGrasped) {
+  const conbe::testing::TempDir dir;
+  const std::string dataset = dir.file("occluded");
+  conbe::testing::Process gen({conbe::testing::bin("conbe-dataset"), "--out", dataset, "--condition", "1", "--occlusion",
+                               "0.5", "--duration", "14", "--seed", "7", "--width", "320", "--height", "240"});
+  ASSERT_EQ(gen.wait(std::chrono::seconds(120)), 0) << gen.output();
+  const cm::MotionConfig c = shipped_motion_config();
+  const Eigen::Vector3d ball = object_from_truth_of(dataset, "green", c);
+  const RobotRun run = run_robot_on(dataset);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  ASSERT_FALSE(run.history.empty()) << "no register dump\n" << run.output;
+  const Snapshot& end = run.history.back();
+  SCOPED_TRACE(describe(end));
+  const double home_m = (cm::hand_position(home_angles(c), c.arm) - ball).norm();
+  const double end_m = (cm::hand_position(arm_angles(end), c.arm) - ball).norm();
+  std::cout << "occluded ball end " << describe(end) << "\n  palm to ball: home " << home_m << " m, end " << end_m << " m\n";
+  EXPECT_LT(end_m, home_m - 0.05);
+  const cm::JointLimit& fingers = c.arm_joints[6];
+  EXPECT_GT(end.present_rad.at("arm_joint7"), fingers.min_rad + 0.8 * (fingers.max_rad - fingers.min_rad))
+      << "fingers not closed";
 }
