@@ -19,7 +19,9 @@ seed: 1
 factor_gain: 2.0
 
 # none: the affective factors as cognition gives them (thesis); minmax: stretched per frame so the
-# smallest is 0 and the largest 1 before (4-31).
+# smallest is 0 and the largest 1 before (4-31). behavior.yaml ships minmax; the emotion keeps none:
+# stretched vanishing factors after condition 2's blue object is gone gave Sadness instead of the
+# thesis's return of Hope (§4.4.2; docs/expression.md, issue 12).
 factor_scaling: none
 
 # Emotion_0: the emotion the robot starts in (probability 1).

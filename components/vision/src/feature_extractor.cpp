@@ -40,7 +40,7 @@ FrameFeatures FeatureExtractor::process(const cv::Mat& bgr) {
   for (ColorClass c : kAllColorClasses) {
     ClassFeatures& f = out.of(c);
     cv::compare(labels_, cv::Scalar(static_cast<double>(index(c))), mask_, cv::CMP_EQ);
-    if (!kernel_.empty()) {
+    if (!kernel_.empty() && config_.opened[index(c)]) {
       // An opening (erode, then dilate) removes what no opening_px square fits in: the specks that
       // sensor noise puts in a class (a few px classed green or flesh on a grey wall) never reach
       // the labeling, the pixel ratios of Table 4.3 or "first seen" of §4.1.2.5. Objects keep
@@ -59,8 +59,11 @@ FrameFeatures FeatureExtractor::process(const cv::Mat& bgr) {
       // to the pixels of the whole ball (Fig. 4-16); a blob that covers much less of its circle
       // (Figs. 4-8/4-9: the radius from the larger side of the box) is the ball partly hidden (held in
       // the hand, behind something, cut by the image border), and its circle's area is the ball's.
+      // Only the green class: the thesis fits the circle to the green ball (Fig. 4-8); a face, the
+      // box-shaped blue object or the red cube are no circles.
       const double circle_px = std::numbers::pi * largest.radius_px * largest.radius_px;
-      const double pixel_px = largest.area_px < config_.circle_fill_max * circle_px ? circle_px : largest.area_px;
+      const bool hidden_ball = c == ColorClass::Green && largest.area_px < config_.circle_fill_max * circle_px;
+      const double pixel_px = hidden_ball ? circle_px : largest.area_px;
       f.feeling_distance_cm = feeling_distance_cm(
           area_at_calibration_px(pixel_px, config_.width_px, config_.height_px, config_.feeling_distance),
           config_.feeling_distance);

@@ -17,12 +17,26 @@ VisionConfig read_vision_config(const conbe::rt::ConfigNode& node) {
   VisionConfig c;
   if (node.is_null()) return c;
   if (!node.is_map()) node.fail("expected a map of vision settings");
-  node.expect_only({"width_px", "height_px", "min_blob_area_px", "max_blobs", "moved_threshold_px", "opening_px", "circle_fill_max", "classes",
+  node.expect_only({"width_px", "height_px", "min_blob_area_px", "max_blobs", "moved_threshold_px", "opening_px", "opened_classes", "circle_fill_max", "classes",
                     "feeling_distance"});
   if (node.has("width_px")) c.width_px = static_cast<int>(node.get_in("width_px", 8, 4096));
   if (node.has("height_px")) c.height_px = static_cast<int>(node.get_in("height_px", 6, 4096));
   if (node.has("min_blob_area_px")) c.min_blob_area_px = static_cast<int>(node.get_in("min_blob_area_px", 1, 1e7));
   if (node.has("opening_px")) c.opening_px = static_cast<int>(node.get_in("opening_px", 1, 15));
+  if (node.has("opened_classes")) {
+    c.opened.fill(false);
+    for (const auto& e : node.child("opened_classes").elements()) {
+      const auto class_name = e.as<std::string>();
+      bool known = false;
+      for (ColorClass cc : kAllColorClasses) {
+        if (name(cc) == class_name) {
+          c.opened[index(cc)] = true;
+          known = true;
+        }
+      }
+      if (!known) e.fail("unknown colour class '" + class_name + "' (red, flesh, green, blue)");
+    }
+  }
   if (node.has("circle_fill_max")) c.circle_fill_max = node.get_in("circle_fill_max", 0.0, 1.0);
   if (node.has("max_blobs")) c.max_blobs = static_cast<int>(node.get_in("max_blobs", 1, 8));
   if (node.has("moved_threshold_px")) c.moved_threshold_px = node.get_in("moved_threshold_px", 0.0, 1e4);

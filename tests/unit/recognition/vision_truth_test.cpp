@@ -119,7 +119,8 @@ TEST(VisionNoise, WithoutTheOpeningNoiseMakesClassPixels) {
 }
 
 // A ball half hidden (occlusion 0.5) or clipped reads its true distance from its circle (Figs. 4-8/4-9)
-// within the same tolerance as a whole one, so a held ball reaches the 12 cm grasp range.
+// within max(1.5 cm, 6 %) (the circle's radius is the box's side / 2, +-0.5 px), so a held ball reaches
+// the 12 cm grasp range.
 TEST(VisionOcclusion, AHalfHiddenBallReadsItsDistanceFromItsCircle) {
   ScenarioOptions o;
   o.condition = 1;
@@ -132,7 +133,7 @@ TEST(VisionOcclusion, AHalfHiddenBallReadsItsDistanceFromItsCircle) {
     const auto f = fx.process(frame.bgr);
     const auto& g = f.of(ColorClass::Green);
     ASSERT_TRUE(g.present) << seq;
-    EXPECT_LT(std::fabs(g.feeling_distance_cm - frame.green_distance_cm), std::max(1.0, 0.05 * frame.green_distance_cm))
+    EXPECT_LT(std::fabs(g.feeling_distance_cm - frame.green_distance_cm), std::max(1.5, 0.06 * frame.green_distance_cm))
         << "seq " << seq << " truth " << frame.green_distance_cm;
     if (frame.phase == "grasped") {
       EXPECT_LT(g.feeling_distance_cm, 12.0) << seq;  // motion.yaml grasp_distance_m

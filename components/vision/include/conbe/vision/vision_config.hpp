@@ -23,8 +23,11 @@ struct VisionConfig {
   int min_blob_area_px = 4;          // labelled components smaller than this are noise (px at width x height)
   int opening_px = 3;                // side of the square of the morphological opening of each class mask before
                                      // counting and labeling, px at width x height (1: none); removes sensor-noise specks
-  double circle_fill_max = 0.85;     // a largest blob covering less of its circle (Figs. 4-8/4-9) than this is taken as
-                                     // partly hidden: its feeling distance uses the circle's area pi r^2 as Pixel
+  std::array<bool, kColorClassCount> opened{false, true, true, false};  // which classes are opened: flesh and green,
+                                     // whose Table 4.1 saturation minima (10 %, 18 %) noise on grey reaches; red (59 %)
+                                     // and blue (39 %) it does not, and a red near hue 0 is itself speckled by noise
+  double circle_fill_max = 0.85;     // a largest green blob covering less of its circle (Figs. 4-8/4-9) than this is the
+                                     // ball partly hidden: its feeling distance uses the circle's area pi r^2 as Pixel
   int max_blobs = 8;                 // blobs reported per class, largest first (Features.idl bound)
   double moved_threshold_px = 1.0;   // largest blob's centroid change that counts as "moved" (px at width x height)
   FeelingDistanceCalibration feeling_distance;
