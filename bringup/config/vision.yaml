@@ -4,7 +4,7 @@ vision:
   width_px: 80             # px; every frame is first resized to width x height, bicubic (§4.1.1.1: 80x60 via cvResize)
   height_px: 60            # px
   min_blob_area_px: 4      # px at width x height; smaller connected components are noise (labeling, §4.1.1.2; not in the thesis)
-  opening_px: 3            # px at width x height; morphological opening (a opening_px square) of each class mask before counting and labeling: sensor noise (sigma 6 levels puts ~5 px specks in green and flesh) never makes a blob or a pixel ratio (not in the thesis; 1: off)
+  opening_px: 2            # px at width x height; morphological opening (a opening_px square) of each class mask before counting and labeling: sensor noise (sigma 6 levels puts ~5 px specks in green and flesh) never makes a blob or a pixel ratio (not in the thesis; 1: off)
   opened_classes: [flesh, green]  # the classes opened: those whose saturation minimum (Table 4.1: 10 %, 18 %) noise on grey reaches; red (59 %) and blue (39 %) it does not, and red near hue 0 is itself speckled by noise (hue wraps to 350..360), which the opening would eat
   circle_fill_max: 0.85    # 1; a largest green blob covering less than this of its circle (Figs. 4-8/4-9, radius = larger box side / 2) is a partly hidden ball: (4-8, 4-9) take the circle's area pi r^2 as Pixel (not in the thesis)
   max_blobs: 8             # blobs reported per colour class, largest first (bound of Features.idl)

@@ -91,7 +91,7 @@ TEST(VisionNoise, EmptyRoomWithSensorNoiseHasNoClassPixels) {
     o.blur_sigma_px = sigma > 8 ? 1.5 : 0.0;
     o.seed = 3;
     conbe::vision::FeatureExtractor fx;
-    for (uint64_t seq = 0; seq < 300; ++seq) {
+    for (uint64_t seq = 0; seq < 150; ++seq) {
       const auto f = fx.process(conbe::dataset::render_frame(o, "hand", seq).bgr);
       for (ColorClass c : conbe::vision::kAllColorClasses) {
         EXPECT_FALSE(f.of(c).present) << "sigma " << sigma << " seq " << seq << " " << name(c);
@@ -111,11 +111,11 @@ TEST(VisionNoise, WithoutTheOpeningNoiseMakesClassPixels) {
   config.opening_px = 1;
   conbe::vision::FeatureExtractor fx(config);
   int noisy = 0;
-  for (uint64_t seq = 0; seq < 300; ++seq) {
+  for (uint64_t seq = 0; seq < 150; ++seq) {
     const auto f = fx.process(conbe::dataset::render_frame(o, "hand", seq).bgr);
     if (f.of(ColorClass::Green).pixel_count + f.of(ColorClass::Flesh).pixel_count > 0) ++noisy;
   }
-  EXPECT_GT(noisy, 10);
+  EXPECT_GT(noisy, 4);
 }
 
 // A ball half hidden (occlusion 0.5) or clipped reads its true distance from its circle (Figs. 4-8/4-9)

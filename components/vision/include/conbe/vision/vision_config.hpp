@@ -21,7 +21,7 @@ struct VisionConfig {
       {160.0, 240.0, 39.0, 39.0},  // blue,  Table 4.1
   }};
   int min_blob_area_px = 4;          // labelled components smaller than this are noise (px at width x height)
-  int opening_px = 3;                // side of the square of the morphological opening of each class mask before
+  int opening_px = 2;                // side of the square of the morphological opening of each class mask before
                                      // counting and labeling, px at width x height (1: none); removes sensor-noise specks
   std::array<bool, kColorClassCount> opened{false, true, true, false};  // which classes are opened: flesh and green,
                                      // whose Table 4.1 saturation minima (10 %, 18 %) noise on grey reaches; red (59 %)
