@@ -45,8 +45,12 @@ FrameFeatures FeatureExtractor::process(const cv::Mat& bgr) {
       // sensor noise puts in a class (a few px classed green or flesh on a grey wall) never reach
       // the labeling, the pixel ratios of Table 4.3 or "first seen" of §4.1.2.5. Objects keep
       // their shape (what survives the erosion is grown back).
-      cv::morphologyEx(mask_, opened_, cv::MORPH_OPEN, kernel_, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(0));
-      cv::swap(mask_, opened_);
+      // Erosion with the square's anchor at one corner, dilation with it at the opposite one: the
+      // union of the squares that fit, unshifted also for an even side (morphologyEx's one anchor
+      // moves an even-sized opening by a pixel).
+      const int k = config_.opening_px - 1;
+      cv::erode(mask_, opened_, kernel_, cv::Point(0, 0), 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+      cv::dilate(opened_, mask_, kernel_, cv::Point(k, k), 1, cv::BORDER_CONSTANT, cv::Scalar(0));
     }
     f.pixel_count = cv::countNonZero(mask_);
     f.ratio = f.pixel_count / total_px;
