@@ -19,9 +19,5 @@ ${body}  };
 }
 }  // namespace conbe::msgs
 ")
-if(EXISTS ${OUTPUT})
-  file(READ ${OUTPUT} old)
-endif()
-if(NOT old STREQUAL source)
-  file(WRITE ${OUTPUT} "${source}")
-endif()
+include(${CMAKE_CURRENT_LIST_DIR}/../cmake/write_if_changed.cmake)
+conbe_write_if_changed(${OUTPUT} "${source}")

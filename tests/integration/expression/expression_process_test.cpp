@@ -106,6 +106,9 @@ std::vector<Factors> random_factors(std::size_t n) {
     out[k].frame().header().stamp().sec(static_cast<int32_t>(k));
     for (auto& x : out[k].affective()) x = static_cast<double>(rng() >> 11) * 0x1.0p-53;
     for (auto& x : out[k].behavioral()) x = static_cast<double>(rng() >> 11) * 0x1.0p-53;
+    // Green, blue, flesh pixel ratios of Table 4.3 (som_input 4..6): each in view on about half the
+    // frames, so the behavior's object gate acts both ways.
+    for (std::size_t i = 4; i < 7; ++i) out[k].som_input()[i] = (rng() & 1) ? 0.0 : 0.5;
   }
   return out;
 }
@@ -127,7 +130,9 @@ void check_against_libraries(const std::string& mode, Received& r, const std::ve
     for (std::size_t i = 0; i < e.size(); ++i) e[i] = input[k].affective()[i];
     for (std::size_t i = 0; i < b.size(); ++i) b[i] = input[k].behavioral()[i];
     const auto es = em.step(e);
-    const auto bs = bm.step(es.probabilities, b, e);
+    const conbe::behavior::ObjectsInView in_view{input[k].som_input()[4] > 0.0, input[k].som_input()[5] > 0.0,
+                                                 input[k].som_input()[6] > 0.0};
+    const auto bs = bm.step(es.probabilities, b, e, in_view);
     const auto& me = r.emotions[k];
     const auto& mb = r.behaviors[k];
     EXPECT_EQ(me.frame().seq(), input[k].frame().seq());
