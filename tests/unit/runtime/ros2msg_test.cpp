@@ -33,6 +33,7 @@ module demo_msgs {
       sequence<string<32>, 16> names;
       sequence<demo_msgs::msg::Part> parts;
       boolean on;
+      string<8> tag;
     };
     struct Part {
       float weight_kg;
@@ -44,34 +45,21 @@ module demo_msgs {
 )";
 
 TEST(Ros2Msg, ParsesTheIdlSubsetAndWritesMsgText) {
-  const auto structs = msg::parse_idl(R"(module demo_msgs {
-  module msg {
-    module Thing_Constants {
-      const octet LOW = 0;
-      const string NAME = "x";
-    };
-    @final
-    struct Thing {
-      double values[6];          // six of them
-      sequence<string<32>, 16> names;
-      sequence<demo_msgs::msg::Part> parts;
-      string<8> tag;
-    };
-  };
-};
-)",
-                                      "t.idl");
-  ASSERT_EQ(structs.size(), 1u);
+  const auto structs = msg::parse_idl(kIdl, "t.idl");
+  ASSERT_EQ(structs.size(), 2u);
   EXPECT_EQ(structs[0].ros_name(), "demo_msgs/msg/Thing");
   EXPECT_EQ(structs[0].dds_name(), "demo_msgs::msg::dds_::Thing_");
   EXPECT_EQ(msg::msg_text(structs[0]),
             "byte LOW=0\n"
             "string NAME=x\n"
             "\n"
+            "std_msgs/Header header\n"
             "float64[6] values  # six of them\n"
             "string<=32[<=16] names\n"
             "demo_msgs/Part[] parts\n"
+            "bool on\n"
             "string<=8 tag\n");
+  EXPECT_EQ(structs[1].ros_name(), "demo_msgs/msg/Part");
 }
 
 TEST(Ros2Msg, RefusesWhatItDoesNotUnderstandWithFileAndLine) {
