@@ -47,3 +47,14 @@ function(conbe_executables dir out)
   endforeach()
   set(${out} ${found} PARENT_SCOPE)
 endfunction()
+
+# conbe_test_needs(TEST TARGET...): building TEST builds each TARGET that this configuration has (the
+# processes a replay or integration test launches, the datasets it replays); absent ones (CONBE_ONLY)
+# are skipped.
+function(conbe_test_needs test)
+  foreach(target ${ARGN})
+    if(TARGET ${target})
+      add_dependencies(${test} ${target})
+    endif()
+  endforeach()
+endfunction()

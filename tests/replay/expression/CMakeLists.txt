@@ -16,11 +16,5 @@ conbe_add_gtest(expression_replay_tests
   LIBS conbe_replay_chain
   LABELS replay)
 # Building the tests builds the chain and the bundled datasets they run on.
-foreach(exe conbe-dataset conbe-replay conbe-dopamine conbe-motivation conbe-cognition conbe-emotion conbe-behavior conbe-report)
-  if(TARGET ${exe})
-    add_dependencies(expression_replay_tests ${exe})
-  endif()
-endforeach()
-if(TARGET datasets)
-  add_dependencies(expression_replay_tests datasets)
-endif()
+conbe_test_needs(expression_replay_tests conbe-dataset conbe-replay conbe-dopamine conbe-motivation
+                 conbe-cognition conbe-emotion conbe-behavior conbe-report datasets)

@@ -6,15 +6,9 @@ if(TARGET conbe_motion_params)
     LIBS conbe_motion_params conbe_test_support nlohmann_json::nlohmann_json
     LABELS replay)
   # Building the test builds every process of sim.yaml and the datasets it runs on.
-  foreach(exe conbe-launch conbe-dxl-sim conbe-hw-dynamixel conbe-eyes conbe-motion conbe-behavior conbe-emotion
-              conbe-cognition conbe-motivation conbe-dopamine conbe-replay conbe-dataset)
-    if(TARGET ${exe})
-      add_dependencies(robot_replay_tests ${exe})
-    endif()
-  endforeach()
-  if(TARGET datasets)
-    add_dependencies(robot_replay_tests datasets)
-  endif()
+  conbe_test_needs(robot_replay_tests conbe-launch conbe-dxl-sim conbe-hw-dynamixel conbe-eyes conbe-motion
+                   conbe-behavior conbe-emotion conbe-cognition conbe-motivation conbe-dopamine conbe-replay
+                   conbe-dataset datasets)
 endif()
 
 # The whole robot under faults (issue 13): SIGKILL of the launcher leaves no servo with torque on.
@@ -23,13 +17,7 @@ if(TARGET conbe_motion_params)
     SOURCES robot_faults_test.cpp
     LIBS conbe_test_support nlohmann_json::nlohmann_json
     LABELS replay)
-  foreach(exe conbe-launch conbe-dxl-sim conbe-hw-dynamixel conbe-eyes conbe-motion conbe-behavior conbe-emotion
-              conbe-cognition conbe-motivation conbe-dopamine conbe-replay)
-    if(TARGET ${exe})
-      add_dependencies(robot_fault_tests ${exe})
-    endif()
-  endforeach()
-  if(TARGET datasets)
-    add_dependencies(robot_fault_tests datasets)
-  endif()
+  conbe_test_needs(robot_fault_tests conbe-launch conbe-dxl-sim conbe-hw-dynamixel conbe-eyes conbe-motion
+                   conbe-behavior conbe-emotion conbe-cognition conbe-motivation conbe-dopamine conbe-replay
+                   datasets)
 endif()

@@ -7,9 +7,6 @@ if(TARGET conbe_replay_chain)
     SOURCES scenario_replay_test.cpp
     LIBS conbe_replay_chain
     LABELS replay)
-  foreach(exe conbe-dataset conbe-replay conbe-dopamine conbe-motivation conbe-cognition conbe-emotion conbe-behavior conbe-report)
-    if(TARGET ${exe})
-      add_dependencies(scenario_replay_tests ${exe})
-    endif()
-  endforeach()
+  conbe_test_needs(scenario_replay_tests conbe-dataset conbe-replay conbe-dopamine conbe-motivation
+                   conbe-cognition conbe-emotion conbe-behavior conbe-report)
 endif()
