@@ -55,6 +55,14 @@ track_gain: 1.0
 # whole image), and a ball held in the fingers reads 10 cm (the synthetic scene's grasp distance, the
 # thesis's green ratio 0.54 of Catch): 12 cm leaves 2 cm for pixel noise. The old 4 cm could never close.
 grasp_distance_m: 0.12
+# ... or once the hand camera sees the object come to rest within grasp_reach_m: its range stays within
+# grasp_settle_tolerance_m (m) for grasp_settle_s (s, by stamps). (4-8, 4-9) are the calibration of the
+# thesis's ball, so a ball 0.8x its size held at 10 cm reads 14 cm, past grasp_distance_m; a held ball
+# reads steady to 0.1 mm (noise sigma 6, blur 1), while an approach at 1.7 cm/s (the slow scenario)
+# moves 1.7 cm per second and never counts as at rest.
+grasp_reach_m: 0.18
+grasp_settle_s: 1.0
+grasp_settle_tolerance_m: 0.01
 # m: approach stops the palm this far from the object, outside the grasp range (catch closes the rest)
 approach_standoff_m: 0.20
 # avoid: the pulled-back posture (rad, joints 1..6), shoulder yawed avoid_yaw_rad away from the object

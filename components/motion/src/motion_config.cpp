@@ -62,6 +62,9 @@ void MotionConfig::check() const {
   require(std::isfinite(track_gain) && track_gain > 0.0 && track_gain <= 1.0, "track_gain must be in (0, 1]");
   require(std::isfinite(approach_standoff_m) && approach_standoff_m >= 0.0, "approach_standoff_m must be >= 0");
   require(positive(grasp_distance_m), "grasp_distance_m must be > 0");
+  require(std::isfinite(grasp_reach_m) && grasp_reach_m >= grasp_distance_m, "grasp_reach_m must be >= grasp_distance_m");
+  require(positive(grasp_settle_s) && positive(grasp_settle_tolerance_m),
+          "grasp_settle_s and grasp_settle_tolerance_m must be > 0");
   require(std::isfinite(avoid_yaw_rad), "avoid_yaw_rad must be finite");
   for (double w : withdrawn_rad) require(std::isfinite(w), "withdrawn_rad must be finite");
   for (double s : emotion_speed_scale) require(std::isfinite(s) && s > 0.0 && s <= 1.0, "emotion speed scales must be in (0, 1]");

@@ -113,6 +113,7 @@ bool MotionController::on_features(Camera camera, const CameraView& view, double
     if (!continuing) {
       slot = Sighting{};
       slot->since_s = stamp_s;
+      slot->rest_since_s = stamp_s;
     }
     // Latch: the first usable frame of a sighting fixes where the object is (placed through the
     // setpoints of that frame, the "estimated angle" of Fig. 3-13); later frames of the same sighting
@@ -120,7 +121,18 @@ bool MotionController::on_features(Camera camera, const CameraView& view, double
     slot->stamp_s = stamp_s;
     if (!slot->position_base_m) slot->position_base_m = position_base_m;
     if (!slot->head_goal_rad) slot->head_goal_rad = head_goal_rad;
-    if (position_base_m) slot->range_m = range_m;
+    if (position_base_m) {
+      slot->range_m = range_m;
+      const double lo = std::min(slot->rest_min_m, range_m);
+      const double hi = std::max(slot->rest_max_m, range_m);
+      if (hi - lo > config_.grasp_settle_tolerance_m) {  // it moved: the rest starts again at this frame
+        slot->rest_since_s = stamp_s;
+        slot->rest_min_m = slot->rest_max_m = range_m;
+      } else {
+        slot->rest_min_m = lo;
+        slot->rest_max_m = hi;
+      }
+    }
   }
   return update(stamp_s);
 }
@@ -165,6 +177,13 @@ const MotionController::Sighting* MotionController::fresh(Camera camera, ColorCl
   const auto& slot = sightings_[static_cast<std::size_t>(camera)][static_cast<std::size_t>(c)];
   if (!slot || t_last_s_ - slot->stamp_s > config_.observation_timeout_s) return nullptr;
   return &*slot;
+}
+
+bool MotionController::in_hand(const Sighting& s) const {
+  if (s.range_m <= config_.grasp_distance_m) return true;  // the hand camera sees it at the palm
+  // Come to rest within reach: a ball held out to the robot stops there, whatever its size; the
+  // feeling distance of (4-8, 4-9) is the calibration ball's, so a smaller ball reads farther.
+  return s.range_m <= config_.grasp_reach_m && s.stamp_s - s.rest_since_s >= config_.grasp_settle_s;
 }
 
 std::optional<Eigen::Vector3d> MotionController::object_base_m(ColorClass c) const {
@@ -243,9 +262,7 @@ void MotionController::compute_goals() {
         set_arm(r.best.angles);
         if ((hand_position(now, config_.arm) - *object).norm() <= config_.grasp_distance_m) fingers_closed_ = true;
       }
-      if (const Sighting* s = fresh(Camera::Hand, c); s && s->range_m <= config_.grasp_distance_m) {
-        fingers_closed_ = true;  // the hand camera sees it at the palm
-      }
+      if (const Sighting* s = fresh(Camera::Hand, c); s && in_hand(*s)) fingers_closed_ = true;
       arm_goal_rad_[fingers] = fingers_closed_ ? finger_limit.max_rad : finger_limit.min_rad;
       break;
     }

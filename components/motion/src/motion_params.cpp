@@ -32,6 +32,9 @@ void declare_motion_parameters(rt::Parameters& params) {
   params.number("track_gain", d.track_gain, 0.01, 1.0, "", "fraction of the head camera's offset to the blob that the gaze goal (latched per sighting) takes");
   params.number("approach_standoff_m", d.approach_standoff_m, 0.0, 1.0, "m", "approach stops the palm this far from the object");
   params.number("grasp_distance_m", d.grasp_distance_m, 0.001, 1.0, "m", "catch closes the fingers when the palm or the hand camera's range is this close");
+  params.number("grasp_reach_m", d.grasp_reach_m, 0.001, 1.0, "m", "... or when the object has come to rest (hand camera) at most this far");
+  params.number("grasp_settle_s", d.grasp_settle_s, 0.01, 60.0, "s", "at rest: the range stayed within the tolerance this long (stamps)");
+  params.number("grasp_settle_tolerance_m", d.grasp_settle_tolerance_m, 0.0001, 0.5, "m", "at rest: the spread of the range over grasp_settle_s");
   params.number("avoid_yaw_rad", d.avoid_yaw_rad, -1.57, 1.57, "rad", "avoid turns the shoulder this far from the object");
   params.numbers("withdrawn_rad", std::vector<double>(d.withdrawn_rad.begin(), d.withdrawn_rad.end()), "rad",
                  "avoid's pulled-back posture, joints 1..6");
@@ -127,6 +130,9 @@ MotionConfig motion_config(const rt::Parameters& params) {
   c.track_gain = params.get_double("track_gain");
   c.approach_standoff_m = params.get_double("approach_standoff_m");
   c.grasp_distance_m = params.get_double("grasp_distance_m");
+  c.grasp_reach_m = params.get_double("grasp_reach_m");
+  c.grasp_settle_s = params.get_double("grasp_settle_s");
+  c.grasp_settle_tolerance_m = params.get_double("grasp_settle_tolerance_m");
   c.avoid_yaw_rad = params.get_double("avoid_yaw_rad");
   const auto w = sized(params, "withdrawn_rad", 6);
   for (std::size_t i = 0; i < 6; ++i) c.withdrawn_rad[i] = w[i];

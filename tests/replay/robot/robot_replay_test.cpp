@@ -207,13 +207,16 @@ TEST(RobotReplay, ConditionTwoTheHandWithdrawsFromTheBlueObjectWithItsFingersOpe
   EXPECT_LT(run.history.back().present_rad.at("arm_joint7"), open_rad);
 }
 
-// Issue 12: the ball half hidden behind a grey occluder reads its distance from its fitted circle
-// (docs/recognition.md), so the held ball is within the grasp range and the fingers close.
-TEST(RobotReplay, AHalfOccludedBallIsStillGrasped) {
+// Issue 12: scenes of condition 1 that once left the fingers open: the whole robot runs on the
+// dataset; the palm ends nearer the ball (from truth.csv) and the fingers are closed.
+namespace {
+void expect_the_ball_is_grasped(const std::string& name, std::vector<std::string> generator_args) {
   const conbe::testing::TempDir dir;
-  const std::string dataset = dir.file("occluded");
-  conbe::testing::Process gen({conbe::testing::bin("conbe-dataset"), "--out", dataset, "--condition", "1", "--occlusion",
-                               "0.5", "--duration", "14", "--seed", "7", "--width", "320", "--height", "240"});
+  const std::string dataset = dir.file(name);
+  std::vector<std::string> argv{conbe::testing::bin("conbe-dataset"), "--out", dataset, "--condition", "1",
+                                "--duration", "14", "--seed", "7", "--width", "320", "--height", "240"};
+  argv.insert(argv.end(), generator_args.begin(), generator_args.end());
+  conbe::testing::Process gen(argv);
   ASSERT_EQ(gen.wait(std::chrono::seconds(120)), 0) << gen.output();
   const cm::MotionConfig c = shipped_motion_config();
   const Eigen::Vector3d ball = object_from_truth_of(dataset, "green", c);
@@ -224,9 +227,20 @@ TEST(RobotReplay, AHalfOccludedBallIsStillGrasped) {
   SCOPED_TRACE(describe(end));
   const double home_m = (cm::hand_position(home_angles(c), c.arm) - ball).norm();
   const double end_m = (cm::hand_position(arm_angles(end), c.arm) - ball).norm();
-  std::cout << "occluded ball end " << describe(end) << "\n  palm to ball: home " << home_m << " m, end " << end_m << " m\n";
+  std::cout << name << " end " << describe(end) << "\n  palm to ball: home " << home_m << " m, end " << end_m << " m\n";
   EXPECT_LT(end_m, home_m - 0.05);
   const cm::JointLimit& fingers = c.arm_joints[6];
   EXPECT_GT(end.present_rad.at("arm_joint7"), fingers.min_rad + 0.8 * (fingers.max_rad - fingers.min_rad))
       << "fingers not closed";
+}
+}  // namespace
+
+// The ball half hidden behind a grey occluder reads its distance from its fitted circle
+// (docs/recognition.md), so the held ball is within the grasp range.
+TEST(RobotReplay, AHalfOccludedBallIsStillGrasped) { expect_the_ball_is_grasped("occluded", {"--occlusion", "0.5"}); }
+
+// A ball 0.8x the thesis's, held at 10 cm, reads 14 cm by (4-8, 4-9), past grasp_distance_m; it is at
+// rest within grasp_reach_m, so catch closes on it (docs/motion.md).
+TEST(RobotReplay, ASmallerBallHeldAtThePalmIsGrasped) {
+  expect_the_ball_is_grasped("small_ball", {"--ball-scale", "0.8", "--grasp-distance", "10"});
 }

@@ -110,6 +110,55 @@ TEST_F(Controller, ApproachThenCatchClosesTheFingers) {
   EXPECT_GT(ctl.arm_position_rad()[6], 0.5);  // closing
 }
 
+// The rest rule of catch, on its own: the sighting is latched where the ball was first seen (60 cm,
+// beyond the arm's reach), so the palm never comes within grasp_distance_m of the latched target and
+// only the hand camera's range can close the fingers.
+struct CatchAtRest : Controller {
+  void SetUp() override {
+    ctl.on_behavior(Behavior::CatchGreen, t);
+    for (double d_cm = 60.0; d_cm > 20.0; d_cm -= 20.0 / 30) {  // 20 cm/s
+      t += 1.0 / 30;
+      ctl.on_features(Camera::Hand, view_with(ColorClass::Green, 40, 30, d_cm), t);
+    }
+  }
+  double palm_to_target_m() const {
+    cm::ArmAngles a;
+    for (int i = 0; i < 6; ++i) a[i] = ctl.arm_position_rad()[i];
+    return (cm::hand_position(a, ctl.config().arm) - *ctl.target_base_m()).norm();
+  }
+  void expect_open(const char* why) const {
+    ASSERT_TRUE(ctl.target_base_m());
+    ASSERT_GT(palm_to_target_m(), ctl.config().grasp_distance_m) << "the palm rule would close the fingers";
+    EXPECT_EQ(ctl.arm_position_rad()[6], 0.0) << why;
+  }
+};
+
+// A ball smaller than the calibration ball of (4-8, 4-9), held still at the palm, reads 14 cm: past
+// grasp_distance_m, but at rest within grasp_reach_m, so catch closes on it after grasp_settle_s.
+TEST_F(CatchAtRest, ClosesOnABallAtRestWithinReach) {
+  const cm::CameraView held = view_with(ColorClass::Green, 40, 30, 14.0);
+  run(0.5 * ctl.config().grasp_settle_s, {}, held);
+  expect_open("closed before the ball was at rest for grasp_settle_s");
+  run(ctl.config().grasp_settle_s + 1.0, {}, held);
+  EXPECT_GT(ctl.arm_position_rad()[6], 0.5);
+  EXPECT_GT(palm_to_target_m(), ctl.config().grasp_distance_m) << "closed by the palm rule, not the rest rule";
+}
+
+// A ball still coming closer (1.7 cm/s, the slow approach) or at rest beyond reach is not in the hand.
+TEST_F(CatchAtRest, DoesNotCloseOnAnApproachingBall) {
+  for (double d_cm = 20.0; d_cm > 13.0; d_cm -= 1.7 / 30) {
+    t += 1.0 / 30;
+    ctl.on_features(Camera::Hand, view_with(ColorClass::Green, 40, 30, d_cm), t);
+  }
+  expect_open("closed on a moving ball");
+}
+
+TEST_F(CatchAtRest, DoesNotCloseOnABallAtRestOutOfReach) {
+  const double beyond_cm = 100.0 * ctl.config().grasp_reach_m + 1.0;
+  run(3.0 * ctl.config().grasp_settle_s, {}, view_with(ColorClass::Green, 40, 30, beyond_cm));
+  expect_open("closed on a ball at rest out of reach");
+}
+
 TEST_F(Controller, AlertHoldsTheArm) {
   ctl.on_behavior(Behavior::InterestGreen, t);
   run(0.5, {}, view_with(ColorClass::Green, 10, 5, 30));

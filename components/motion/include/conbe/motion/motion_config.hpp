@@ -46,6 +46,12 @@ struct MotionConfig {
   double track_gain = 1.0;                 // fraction of the head camera's offset the latched gaze goal takes
   double approach_standoff_m = 0.20;       // approach stops this far before the object (outside the grasp range)
   double grasp_distance_m = 0.12;          // catch closes the fingers when the palm (or the hand camera's range) is this close
+  // ... or when the object has come to rest within reach: its hand-camera range stayed within
+  // grasp_settle_tolerance_m for grasp_settle_s, at most grasp_reach_m (a ball smaller than the
+  // calibration ball of eqs. 4-8/4-9 reads farther than it is, whatever the threshold)
+  double grasp_reach_m = 0.18;
+  double grasp_settle_s = 1.0;
+  double grasp_settle_tolerance_m = 0.01;
   double avoid_yaw_rad = 0.6;              // avoid turns the shoulder this far away from the object
   ArmAngles withdrawn_rad{0.0, -1.2, 0.0, 1.6, 0.0, 0.0};  // avoid's pulled-back posture, joints 1..6
   bool use_head_camera_for_arm = true;     // place the arm's target from the head camera when the hand camera does not see it

@@ -6,7 +6,8 @@
 //   look around  head sweep, arm at home, fingers open
 //   interest     head tracks the object, the hand points at it (posture search, Point)
 //   approach     head tracks, the palm goes to approach_standoff_m before the object (Reach)
-//   catch        head tracks, the palm goes to the object (Reach); fingers close when it is there
+//   catch        head tracks, the palm goes to the object (Reach); fingers close when it is there,
+//                or when the hand camera sees it come to rest within reach (grasp_reach_m)
 //   alert        the arm holds where it was when the behavior began; the head watches the object
 //   avoid        the arm withdraws, shoulder turned away from the object; the head watches it
 // Where an object is (arm target, gaze goal) is latched at the first frame of each sighting (frames
@@ -68,12 +69,17 @@ class MotionController {
     std::optional<Eigen::Vector3d> position_base_m;
     std::optional<GazeOffset> head_goal_rad;
     double range_m = std::numeric_limits<double>::infinity();  // camera to object in this frame, when known
+    // At rest (hand camera): the range has stayed within [rest_min_m, rest_max_m] since rest_since_s.
+    double rest_since_s = 0.0;
+    double rest_min_m = std::numeric_limits<double>::infinity();
+    double rest_max_m = -std::numeric_limits<double>::infinity();
   };
 
   bool update(double stamp_s);
   void compute_goals();
   void enter_primitive();
   [[nodiscard]] const Sighting* fresh(Camera camera, ColorClass c) const;
+  [[nodiscard]] bool in_hand(const Sighting& hand_sighting) const;
   [[nodiscard]] std::optional<Eigen::Vector3d> object_base_m(ColorClass c) const;
   [[nodiscard]] double speed_scale() const;
   [[nodiscard]] ArmAngles current_arm_angles() const;
