@@ -34,6 +34,22 @@ set(CONBE_ONLY "" CACHE STRING "Only these component and test folders (empty: al
 # Warnings apply to our code only (third-party headers are SYSTEM includes).
 add_compile_options(-Wall -Wextra -Werror)
 
+# ./tests/run --sanitize=address|thread builds a separate tree (build-address/, build-thread/) with
+# these; the libraries from Debian (Fast DDS, OpenCV) are not instrumented (tests/sanitizers/).
+set(CONBE_SANITIZE "" CACHE STRING "address (ASan + UBSan), thread (TSan) or empty")
+if(CONBE_SANITIZE STREQUAL "address")
+  # GCC 12's flow analysis gives false -Wmaybe-uninitialized on std::variant under ASan's instrumentation
+  # (GCC's manual warns of extra false positives with -fsanitize); the normal build keeps the warning.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
+                      -Wno-maybe-uninitialized)
+  add_link_options(-fsanitize=address,undefined)
+elseif(CONBE_SANITIZE STREQUAL "thread")
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer -Wno-maybe-uninitialized)
+  add_link_options(-fsanitize=thread)
+elseif(NOT CONBE_SANITIZE STREQUAL "")
+  message(FATAL_ERROR "CONBE_SANITIZE is '${CONBE_SANITIZE}': it must be address, thread or empty")
+endif()
+
 enable_testing()
 
 add_subdirectory(idl)

@@ -58,7 +58,9 @@ void FrameSource::open() {
   if (!std::filesystem::exists(path_))
     throw std::runtime_error("camera '" + stream_.name + "': video '" + path_ + "' does not exist");
   capture_.release();
-  if (!capture_.open(path_) || !capture_.isOpened())
+  // FFmpeg only: a file that FFmpeg cannot read is refused here, instead of OpenCV trying every other
+  // backend on it (GStreamer, image sequences, gphoto2, which scans the USB bus for cameras).
+  if (!capture_.open(path_, cv::CAP_FFMPEG) || !capture_.isOpened())
     throw std::runtime_error("camera '" + stream_.name + "': cannot open video '" + path_ + "' (unreadable or not a video)");
   const auto w = static_cast<int64_t>(capture_.get(cv::CAP_PROP_FRAME_WIDTH));
   const auto h = static_cast<int64_t>(capture_.get(cv::CAP_PROP_FRAME_HEIGHT));
