@@ -24,6 +24,7 @@ add_library(conbe_runtime STATIC
   src/ros2msg.cpp
   src/schema_registry.cpp
   src/dds_entities.cpp
+  src/zombie_port_guard.cpp
   src/node.cpp)
 target_include_directories(conbe_runtime PUBLIC include)
 target_link_libraries(conbe_runtime PUBLIC conbe_config conbe_cli conbe_msgs yaml-cpp Threads::Threads

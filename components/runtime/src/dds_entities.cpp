@@ -1,11 +1,14 @@
 #include "dds_entities.hpp"
 
+#include "conbe/runtime/zombie_port_guard.hpp"
+
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 
 #include <unistd.h>
 
+#include <optional>
 #include <stdexcept>
 
 namespace conbe::rt {
@@ -127,6 +130,10 @@ template <class EntityQos> void apply_common(EntityQos& q, Qos qos) {
 DdsEntities::DdsEntities(const std::string& name, const DdsConfig& config, bool observer, const std::string& host,
                          dds::DomainParticipantListener* listener) {
   auto* factory = dds::DomainParticipantFactory::get_instance();
+  // Not on a dead process's shared-memory ports, which live peers may still write into unlinked
+  // files (zombie_port_guard.hpp): held while the participant opens its ports.
+  std::optional<ZombiePortGuard> guard;
+  if (config.shared_memory) guard.emplace();
   participant_ = factory->create_participant(config.domain_id, participant_qos(name, config, observer, host), listener,
                                              dds::StatusMask::none());
   if (!participant_) throw std::runtime_error("cannot create the DDS participant (domain " +

@@ -243,3 +243,33 @@ TEST_F(Launch, CleansSharedMemoryThatACrashedFastDdsProcessLeft) {
   EXPECT_THAT(launch.output(), HasSubstr("removed stale Fast DDS shared memory"));
   for (const auto& f : leftovers) EXPECT_FALSE(std::filesystem::exists("/dev/shm/" + f)) << f;
 }
+
+// Issue 13: a component SIGKILLed while its DDS thread was busy (not waiting on its shared-memory
+// port) left that port looking healthy to its peers' watchdogs; restarted, it reopened the same port
+// number, Fast DDS replaced the "zombie" port file by a new one, and the live writers went on
+// pushing into the old, unlinked one: matched, but it never heard a sample. The launcher now keeps
+// a dead child's ports locked until the end of the run, so the restarted process opens new ports.
+TEST_F(Launch, AComponentKilledInTheMiddleOfACallbackHearsItsPeersAgainAfterItsRestart) {
+  const std::string hang = dir_.file("hang");
+  Process launch({bin("conbe-launch"),
+                  launch_file("  - name: talker\n    executable: conbe-test-talker\n    overrides: [\"rate_hz:=50\"]\n"
+                              "  - name: listener\n    executable: conbe-test-listener\n    restart: on-failure\n"
+                              "    backoff_s: 0.2\n    overrides: [\"hang_file:=" + hang + "\"]\n",
+                              "stop_timeout_s: 4\nready: notify\n")});
+  ASSERT_TRUE(launch.wait_for_output("listener | ", 60s) && launch.wait_for_output("heard step", 60s)) << launch.output();
+  std::ofstream(hang).put('x');
+  ASSERT_TRUE(launch.wait_for_output("hanging in a callback", 20s)) << launch.output();
+  const std::string out = launch.output();
+  const auto at = out.rfind("started listener (pid ");
+  ASSERT_NE(at, std::string::npos) << out;
+  const pid_t pid = static_cast<pid_t>(std::stol(out.substr(at + 22)));
+  ASSERT_EQ(::kill(pid, SIGKILL), 0);
+  std::filesystem::remove(hang);
+  ASSERT_TRUE(launch.wait_for_output("listener was killed by signal Killed: restart 1 of", 20s)) << launch.output();
+  ASSERT_TRUE(wait_until([&] { return count(launch.output(), "started listener (pid") == 2; }, 20s)) << launch.output();
+  const std::string restarted = launch.output().substr(launch.output().rfind("started listener (pid "));
+  const std::string new_pid = restarted.substr(22, restarted.find(')') - 22);
+  EXPECT_TRUE(launch.wait_for_output("pid " + new_pid + " heard step", 30s))
+      << "the restarted listener (pid " << new_pid << ") heard nothing\n" << launch.output();
+  launch.stop(20s);
+}

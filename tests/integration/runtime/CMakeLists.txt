@@ -1,5 +1,7 @@
 add_executable(conbe-test-talker talker_main.cpp)
 target_link_libraries(conbe-test-talker PRIVATE conbe_runtime)
+add_executable(conbe-test-listener listener_main.cpp)
+target_link_libraries(conbe-test-listener PRIVATE conbe_runtime)
 
 conbe_add_gtest(runtime_integration_tests
   SOURCES type_roundtrip_test.cpp node_process_test.cpp two_hosts_test.cpp raw_topics_test.cpp

@@ -1,0 +1,26 @@
+// A minimal subscriber for the runtime's and the launcher's own tests: takes `emotion` (the talker's
+// topic) with the Pipeline profile and prints "pid P heard step N" for each sample. While the file
+// `hang_file` exists, its callback blocks (polling the file): the DDS thread that delivered the sample
+// is then busy, not waiting on its shared-memory port, which is how a process killed in the middle of
+// its work leaves that port (the restart-rejoin test of issue 13). It has no thesis logic on purpose.
+#include "conbe/runtime/node.hpp"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <thread>
+
+int main(int argc, char** argv) {
+  conbe::rt::Parameters params;
+  params.text("hang_file", std::string(), "while this file exists the subscription callback blocks");
+  return conbe::rt::run_component("listener", params, argc, argv, [](conbe::rt::Node& node) {
+    const std::string hang_file = node.params().get_string("hang_file");
+    node.subscribe<conbe_msgs::msg::EmotionState>(
+        "emotion", conbe::rt::Qos::Pipeline, [hang_file, &node](const conbe_msgs::msg::EmotionState& e) {
+          node.log().info("pid ", getpid(), " heard step ", e.step());
+          if (hang_file.empty() || !std::filesystem::exists(hang_file)) return;
+          node.log().info("hanging in a callback while ", hang_file, " exists");
+          while (std::filesystem::exists(hang_file)) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        });
+  });
+}

@@ -1,0 +1,52 @@
+// ZombiePortGuard on a folder standing in for /dev/shm: it holds the exclusive-port lock files that no
+// live process holds (so Fast DDS cannot take those ports), leaves live ports, shared ports and other
+// files alone, and lets go when it dies.
+#include "conbe/runtime/zombie_port_guard.hpp"
+#include "conbe/testing/temp_dir.hpp"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+namespace {
+
+/// Whether someone else holds an exclusive flock on the file (as Fast DDS's RobustExclusiveLock tests it).
+bool locked_by_someone(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY);
+  if (fd < 0) return false;
+  const bool locked = ::flock(fd, LOCK_EX | LOCK_NB) != 0;
+  ::close(fd);
+  return locked;
+}
+
+}  // namespace
+
+TEST(ZombiePortGuard, HoldsTheDeadProcessesExclusivePortsOnlyWhileItLives) {
+  const conbe::testing::TempDir shm;
+  for (const char* f : {"fastrtps_port7413_el", "fastrtps_port7411_el", "fastrtps_port7411", "fastrtps_port7400_sl",
+                        "fastrtps_0123456789abcdef_el", "unrelated_el"})
+    shm.write(f, "");
+  // 7411 belongs to a live process.
+  const int live = ::open(shm.file("fastrtps_port7411_el").c_str(), O_RDONLY);
+  ASSERT_EQ(::flock(live, LOCK_EX | LOCK_NB), 0);
+  {
+    const conbe::rt::ZombiePortGuard guard(shm.path());
+    EXPECT_EQ(guard.ports(), std::vector<int>{7413});
+    EXPECT_TRUE(locked_by_someone(shm.file("fastrtps_port7413_el")));  // a new participant cannot take it
+    EXPECT_FALSE(locked_by_someone(shm.file("fastrtps_port7400_sl")));  // the shared port is left to live readers
+    EXPECT_FALSE(locked_by_someone(shm.file("fastrtps_0123456789abcdef_el")));
+  }
+  EXPECT_FALSE(locked_by_someone(shm.file("fastrtps_port7413_el")));
+  ::close(live);
+  // Nothing is removed: that is the launcher's cleanup.
+  EXPECT_TRUE(std::filesystem::exists(shm.file("fastrtps_port7413_el")));
+}
+
+TEST(ZombiePortGuard, AFolderThatDoesNotExistHoldsNothing) {
+  const conbe::rt::ZombiePortGuard guard("/nonexistent/conbe-shm");
+  EXPECT_TRUE(guard.ports().empty());
+}
