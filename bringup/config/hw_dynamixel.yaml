@@ -15,6 +15,7 @@ vanished_probe_period: 20     # cycles between probes of a vanished servo
 reads_per_cycle: 0            # READs per cycle, round-robin; 0 = all 9
 watchdog_timeout_s: 1.0       # s without a target for a joint -> watchdog_action
 watchdog_action: hold         # hold (stop where it is) | torque_off
+stale_by_publish_time: true   # also refuse targets whose frame was published > watchdog_timeout_s ago (wall clock; NTP across hosts)
 shutdown_action: torque_off   # torque_off | park (home_rad of joints.yaml, then torque off)
 park_timeout_s: 5.0           # s, longest park
 joint_limits_file: joints.yaml  # motion's limits (owned by motion): every target is clamped to them

@@ -20,6 +20,7 @@ const char* to_string(TargetResult r) {
     case TargetResult::RejectedSizes: return "rejected: field sizes differ";
     case TargetResult::RejectedNegative: return "rejected: negative speed or torque ratio";
     case TargetResult::NotActive: return "ignored: the bus is not active";
+    case TargetResult::RejectedStale: return "refused: derived from a frame older than the watchdog timeout";
   }
   return "?";
 }
@@ -111,6 +112,7 @@ DriverStats Driver::stats() const {
   s.targets_accepted = targets_accepted_;
   s.targets_rejected = targets_rejected_;
   s.targets_clamped = targets_clamped_;
+  s.targets_stale = targets_stale_;
   return s;
 }
 
@@ -228,7 +230,7 @@ StartResult Driver::activate(Clock::time_point now, std::string& message) {
   return StartResult::Ok;
 }
 
-TargetResult Driver::set_targets(const TargetCommand& cmd, Clock::time_point /*now*/) {
+TargetResult Driver::set_targets(const TargetCommand& cmd, Clock::time_point now) {
   auto reject = [this](TargetResult r) {
     std::lock_guard lock(mutex_);
     ++targets_rejected_;
@@ -277,7 +279,33 @@ TargetResult Driver::set_targets(const TargetCommand& cmd, Clock::time_point /*n
   }
   {
     std::lock_guard lock(mutex_);
-    for (const auto& [index, g] : goals) pending_[index] = Pending{true, g};
+    // Stale: derived from a frame older than the watchdog timeout, in the stream's time or (when
+    // known and enabled) in wall time since its publication.
+    const auto max_age = to_duration(options_.watchdog_timeout_s);
+    const int64_t max_age_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(max_age).count();
+    const auto newest = newest_stamp_ns_.find(cmd.frame_id);
+    const bool stale_in_stream = newest != newest_stamp_ns_.end() && cmd.stamp_ns < newest->second - max_age_ns;
+    if (newest == newest_stamp_ns_.end() || cmd.stamp_ns > newest->second) newest_stamp_ns_[cmd.frame_id] = cmd.stamp_ns;
+    const bool stale_in_wall_time = options_.stale_by_publish_time && cmd.source_publish_time_ns > 0 &&
+                                    wall_clock_ns_() - cmd.source_publish_time_ns > max_age_ns;
+    if (last_accepted_.size() != joints_.size()) last_accepted_.assign(joints_.size(), std::nullopt);
+    if (stale_in_stream || stale_in_wall_time) {
+      // Only a resend of the goals the joints have, while their watchdog still holds them, passes:
+      // it keeps them, it moves nothing.
+      const bool keeps = std::all_of(goals.begin(), goals.end(), [&](const auto& ig) {
+        const auto& last = last_accepted_[ig.first];
+        return last && last->first == ig.second && now - last->second < max_age;
+      });
+      if (!keeps) {
+        ++targets_rejected_;
+        ++targets_stale_;
+        return TargetResult::RejectedStale;
+      }
+    }
+    for (const auto& [index, g] : goals) {
+      pending_[index] = Pending{true, g};
+      last_accepted_[index] = std::make_pair(g, now);
+    }
     // A frame counts once, with the first goals derived from it: motion resends its latest targets
     // (with their frame) at a minimum rate, and those resends are not a new frame's latency. Frames
     // are published in time order, so "new" is "newer than any frame counted for these joints" (a

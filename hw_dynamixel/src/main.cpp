@@ -51,6 +51,9 @@ rt::Parameters declare() {
   p.integer("reads_per_cycle", 0, 0, 253, "", "READs per cycle, round-robin; 0 = every servo");
   p.number("watchdog_timeout_s", 1.0, 0.01, 3600.0, "s", "no target for a joint this long -> watchdog_action");
   p.choice("watchdog_action", "hold", {"hold", "torque_off"}, "hold (stop where it is) or torque_off");
+  p.flag("stale_by_publish_time", true,
+         "also refuse a target whose frame was published (wall clock) more than watchdog_timeout_s ago; needs the "
+         "camera host's clock in step (NTP). Stale in the stream's time (stamp behind the camera's newest) is always refused");
   p.choice("shutdown_action", "torque_off", {"torque_off", "park"}, "torque_off, or park (home_rad of joints.yaml) then torque_off");
   p.number("park_timeout_s", 5.0, 0.0, 60.0, "s", "longest park before torque off");
   p.text("joint_limits_file", std::string(""), "joints.yaml (motion's limits, clamped to); relative to this file");
@@ -180,6 +183,7 @@ int main(int argc, char** argv) {
     o.vanished_probe_period = static_cast<int>(p.get_int("vanished_probe_period"));
     o.reads_per_cycle = static_cast<size_t>(p.get_int("reads_per_cycle"));
     o.park_timeout_s = p.get_double("park_timeout_s");
+    o.stale_by_publish_time = p.get_bool("stale_by_publish_time");
 
     // Bus: open, configure (ping, model, limits, return delay), activate (soft torque on).
     const std::string device = p.get_string("port");
@@ -221,6 +225,8 @@ int main(int argc, char** argv) {
             c.torque_limit_ratio = m.torque_limit_ratio();
             c.frame_seq = m.frame().seq();
             c.source_publish_time_ns = m.frame().source_publish_time_ns();
+            c.frame_id = m.frame().header().frame_id();
+            c.stamp_ns = rt::to_ns(m.frame().header().stamp());
             const hw::TargetResult r = h.driver->set_targets(c, std::chrono::steady_clock::now());
             // Rate-limited with a count: a publisher flooding NaN targets must not flood the log.
             if (!hw::accepted(r))
@@ -324,6 +330,7 @@ int main(int argc, char** argv) {
       node.set_value("targets_accepted", static_cast<double>(st.targets_accepted));
       node.set_value("targets_rejected", static_cast<double>(st.targets_rejected));
       node.set_value("targets_clamped", static_cast<double>(st.targets_clamped));
+      node.set_value("targets_stale", static_cast<double>(st.targets_stale));
       node.set_value("watchdog_trips", static_cast<double>(st.watchdog_trips));
       node.set_value("late_answers", static_cast<double>(st.late_answers));
       node.set_value("timeouts", static_cast<double>(bt.timeouts));
@@ -355,7 +362,7 @@ int main(int argc, char** argv) {
              " timeouts=", t.timeouts, " checksum_errors=", t.checksum_errors, " error_replies=", t.error_replies,
              " retries=", t.retries, " stray_replies=", t.stray_replies, " io_errors=", t.io_errors,
              " targets_accepted=", s.targets_accepted, " targets_rejected=", s.targets_rejected,
-             " targets_clamped=", s.targets_clamped, " watchdog_trips=", s.watchdog_trips,
+             " targets_clamped=", s.targets_clamped, " targets_stale=", s.targets_stale, " watchdog_trips=", s.watchdog_trips,
              " faults_torque_off=", s.faults_torque_off, " vanish_events=", s.vanish_events, " late_answers=", s.late_answers,
              " latency_samples=", h.driver->latency().count(),
              " latency_p50_ms=", h.driver->latency().quantile_s(0.5) * 1e3,

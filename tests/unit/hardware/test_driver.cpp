@@ -384,3 +384,91 @@ TEST(HwDriver, DeactivateTurnsEveryTorqueOff) {
   for (uint8_t id : {1, 2, 8}) EXPECT_EQ(rig.table(id)[reg::kTorqueEnable.address], 0);
   EXPECT_EQ(rig.driver.set_targets(cmd({"arm_joint1"}, {0.1}), Clock::now()), TargetResult::NotActive);
 }
+
+namespace {
+
+TargetCommand framed(std::vector<std::string> names, std::vector<double> pos, uint64_t seq, int64_t stamp_ns,
+                     int64_t publish_ns = 0, const std::string& frame_id = "hand_camera") {
+  TargetCommand c = cmd(std::move(names), std::move(pos), seq, publish_ns);
+  c.frame_id = frame_id;
+  c.stamp_ns = stamp_ns;
+  return c;
+}
+
+}  // namespace
+
+TEST(HwDriver, ATargetFromAFrameOlderThanTheWatchdogTimeoutInTheStreamMovesNothing) {
+  // Issue 13: no goal derived from a frame older than the watchdog timeout reaches the bus. The
+  // stream's own time decides (replay at any speed): 1.5 s behind the newest hand frame is stale.
+  DriverOptions o;
+  o.watchdog_timeout_s = 1.0;
+  Rig rig({}, o);
+  rig.start();
+  EXPECT_EQ(rig.driver.set_targets(framed({"arm_joint1"}, {0.5}, 100, 10'000'000'000), Clock::now()), TargetResult::Accepted);
+  (void)rig.driver.cycle(Clock::now());
+  EXPECT_EQ(rig.goal(1), dx().position_ticks(0.5));
+  // A new goal from a frame 1.5 s older: refused, counted, nothing written.
+  EXPECT_EQ(rig.driver.set_targets(framed({"arm_joint1"}, {-0.5}, 55, 8'500'000'000), Clock::now()), TargetResult::RejectedStale);
+  (void)rig.driver.cycle(Clock::now());
+  EXPECT_EQ(rig.goal(1), dx().position_ticks(0.5));
+  EXPECT_EQ(rig.driver.stats().targets_stale, 1u);
+  EXPECT_EQ(rig.driver.stats().targets_rejected, 1u);
+  // 0.9 s behind is not stale; the other camera's time is its own.
+  EXPECT_EQ(rig.driver.set_targets(framed({"arm_joint1"}, {0.2}, 97, 9'100'000'000), Clock::now()), TargetResult::Accepted);
+  EXPECT_EQ(rig.driver.set_targets(framed({"head_yaw"}, {0.3}, 3, 1'000'000, 0, "head_camera"), Clock::now()), TargetResult::Accepted);
+  (void)rig.driver.cycle(Clock::now());
+  EXPECT_EQ(rig.goal(1), dx().position_ticks(0.2));
+}
+
+TEST(HwDriver, ATargetWhoseFrameWasPublishedLongerAgoThanTheWatchdogTimeoutMovesNothing) {
+  DriverOptions o;
+  o.watchdog_timeout_s = 1.0;
+  Rig rig({}, o);
+  rig.start();
+  rig.wall_ns = 20'000'000'000;
+  // Published 2 s ago (a restarted motion acting on a latched sample, a queue that drained late).
+  EXPECT_EQ(rig.driver.set_targets(framed({"arm_joint1"}, {0.5}, 1, 1'000'000'000, 18'000'000'000), Clock::now()),
+            TargetResult::RejectedStale);
+  (void)rig.driver.cycle(Clock::now());
+  EXPECT_NE(rig.goal(1), dx().position_ticks(0.5));
+  EXPECT_EQ(rig.driver.set_targets(framed({"arm_joint1"}, {0.5}, 2, 1'033'000'000, 19'990'000'000), Clock::now()),
+            TargetResult::Accepted);
+  (void)rig.driver.cycle(Clock::now());
+  EXPECT_EQ(rig.goal(1), dx().position_ticks(0.5));
+  EXPECT_EQ(rig.driver.stats().targets_stale, 1u);
+
+  // Hosts whose clocks are not in step: the wall-clock check can be switched off (the stream's stays).
+  o.stale_by_publish_time = false;
+  Rig unsynced({}, o);
+  unsynced.start();
+  unsynced.wall_ns = 20'000'000'000;
+  EXPECT_EQ(unsynced.driver.set_targets(framed({"arm_joint1"}, {0.5}, 1, 1'000'000'000, 18'000'000'000), Clock::now()),
+            TargetResult::Accepted);
+}
+
+TEST(HwDriver, AStaleResendOfTheHeldGoalKeepsItUntilTheWatchdogButNeverMovesAJoint) {
+  // Motion resends its latest targets with the frame they came from when nothing changes (a ball at
+  // rest): they keep the goal the joint has, so an arm that waits for the next sighting is not held
+  // short of it. They never set a goal once the watchdog has held the joint.
+  DriverOptions o;
+  o.watchdog_timeout_s = 0.5;
+  Rig rig({}, o);
+  rig.start();
+  const auto t0 = Clock::now();
+  rig.wall_ns = 10'000'000'000;
+  EXPECT_EQ(rig.driver.set_targets(framed({"arm_joint1"}, {0.5}, 1, 1'000'000'000, 10'000'000'000), t0), TargetResult::Accepted);
+  (void)rig.driver.cycle(t0);
+  rig.wall_ns = 10'800'000'000;  // 0.8 s later: the frame is stale, the goal the same
+  EXPECT_EQ(rig.driver.set_targets(framed({"arm_joint1"}, {0.5}, 1, 1'000'000'000, 10'000'000'000), t0 + 400ms),
+            TargetResult::Accepted);
+  EXPECT_EQ(rig.driver.set_targets(framed({"arm_joint1"}, {0.6}, 1, 1'000'000'000, 10'000'000'000), t0 + 450ms),
+            TargetResult::RejectedStale);  // the same stale frame cannot move it
+  (void)rig.driver.cycle(t0 + 450ms);
+  EXPECT_EQ(rig.goal(1), dx().position_ticks(0.5));
+  // No target for longer than the timeout: the watchdog holds; the old goal is not taken up again.
+  (void)rig.driver.cycle(t0 + 1000ms);
+  EXPECT_EQ(rig.driver.stats().watchdog_trips, 3u);  // every joint
+  EXPECT_EQ(rig.driver.set_targets(framed({"arm_joint1"}, {0.5}, 1, 1'000'000'000, 10'000'000'000), t0 + 1100ms),
+            TargetResult::RejectedStale);
+  EXPECT_EQ(rig.driver.stats().targets_stale, 2u);
+}

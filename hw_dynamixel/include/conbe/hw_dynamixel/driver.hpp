@@ -48,6 +48,12 @@ struct DriverOptions {
   double startup_margin_s = 0.05;   // reply-deadline margin during configure/activate/deactivate
   double park_tolerance_rad = 0.05;
   double park_timeout_s = 5.0;
+  // Stale targets (issue 13): a target derived from a frame older than watchdog_timeout_s moves no
+  // joint. Older in the stream's time: its stamp is that much behind the newest stamp of the same
+  // camera (frame_id) seen in any target (works at any replay speed, no clock). Older in wall time
+  // (when this is set): its frame was published (source_publish_time_ns) that long ago; needs the
+  // camera's host clock in step with this one (NTP), hence the switch.
+  bool stale_by_publish_time = true;
 };
 
 /// A target for a set of joints, as it came from one JointTargets message.
@@ -57,7 +63,9 @@ struct TargetCommand {
   std::vector<double> velocity_rad_s;      // empty: each joint's maximum; 0: the slowest speed
   std::vector<double> torque_limit_ratio;  // empty: each servo's ceiling
   uint64_t frame_seq = 0;
-  int64_t source_publish_time_ns = 0;
+  int64_t source_publish_time_ns = 0;  // 0: unknown (the wall-clock age is not checked)
+  std::string frame_id;                // the camera of the frame (FrameRef header.frame_id)
+  int64_t stamp_ns = 0;                // the frame's stamp (camera clock or dataset time)
 };
 
 enum class TargetResult : uint8_t {
@@ -68,6 +76,8 @@ enum class TargetResult : uint8_t {
   RejectedSizes,    // names/positions/velocities/torques of different lengths, or empty
   RejectedNegative, // a negative speed or torque ratio
   NotActive,        // before activate() or after deactivate()
+  RejectedStale,    // derived from a frame older than the watchdog timeout (DriverOptions), and it
+                    // would set a new goal (a resend of the goals the joints hold only keeps them)
 };
 [[nodiscard]] const char* to_string(TargetResult r);
 [[nodiscard]] constexpr bool accepted(TargetResult r) {
@@ -110,6 +120,7 @@ struct DriverStats {
   uint64_t targets_accepted = 0;
   uint64_t targets_rejected = 0;
   uint64_t targets_clamped = 0;
+  uint64_t targets_stale = 0;  // of targets_rejected: derived from a frame older than the watchdog timeout
   uint64_t watchdog_trips = 0;
   uint64_t faults_torque_off = 0;
   uint64_t vanish_events = 0;
@@ -150,6 +161,7 @@ class Driver {
     uint16_t position_ticks = 512;
     uint16_t speed_units = 1;
     uint16_t torque_units = 1023;
+    bool operator==(const Goal&) const = default;
   };
   struct Joint {
     ServoConfig cfg;
@@ -212,13 +224,17 @@ class Driver {
   // Per joint, the source_publish_time_ns of the newest frame counted: a frame counts once, however
   // often (and after however many other frames) motion resends targets derived from it.
   std::vector<int64_t> newest_counted_frame_ns_;
+  // Stale targets: the newest frame stamp per camera (frame_id) seen in a target, and per joint the
+  // last goal accepted and when (a stale resend of it keeps the joint going until its watchdog).
+  std::map<std::string, int64_t> newest_stamp_ns_;
+  std::vector<std::optional<std::pair<Goal, Clock::time_point>>> last_accepted_;
   std::vector<std::string> events_;
   std::vector<LatencySample> in_flight_latency_;  // cycle thread: frames whose goals go out next
   std::atomic<bool> new_targets_{false};
   std::atomic<bool> accepting_{false};
 
   DriverStats stats_;  // cycle-thread counters; the target counters live under mutex_
-  uint64_t targets_accepted_ = 0, targets_rejected_ = 0, targets_clamped_ = 0;
+  uint64_t targets_accepted_ = 0, targets_rejected_ = 0, targets_clamped_ = 0, targets_stale_ = 0;
   LatencyStats latency_;
 };
 
