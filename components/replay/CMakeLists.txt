@@ -1,7 +1,7 @@
 # Replay (stands in for both cameras): dataset -> vision library -> features/{head,hand}.
-add_library(conbe_replay STATIC src/dataset_player.cpp src/replay_mode.cpp)
+add_library(conbe_replay STATIC src/dataset_player.cpp src/replay_mode.cpp src/stream_position.cpp)
 target_include_directories(conbe_replay PUBLIC src)
-target_link_libraries(conbe_replay PUBLIC conbe_dataset conbe_vision_io)
+target_link_libraries(conbe_replay PUBLIC conbe_dataset conbe_vision_io conbe_config)
 
 add_executable(conbe-replay src/main.cpp)
 target_link_libraries(conbe-replay PRIVATE conbe_replay conbe_runtime)

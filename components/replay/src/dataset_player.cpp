@@ -66,6 +66,28 @@ bool DatasetPlayer::restart() {
   return true;
 }
 
+void DatasetPlayer::continue_after(int64_t last_stamp_ns, const std::map<std::string, uint64_t>& last_seq) {
+  // The first frame of the dataset (any camera) goes one frame period (the slowest camera's) after
+  // the last stamp published.
+  int64_t first_ns = INT64_MAX, period_ns = 0;
+  for (const auto& s : streams_) {
+    const auto& c = s.source->stream();
+    first_ns = std::min(first_ns, c.start_stamp_ns);
+    period_ns = std::max(period_ns, c.stamp_ns(1) - c.stamp_ns(0));
+  }
+  const int64_t shift_ns = last_stamp_ns + period_ns - first_ns - stamp_offset_ns_;
+  stamp_offset_ns_ += shift_ns;
+  for (auto& s : streams_) {
+    const auto it = last_seq.find(s.source->stream().name);
+    const uint64_t seq_shift = it == last_seq.end() ? 0 : it->second + 1 - s.seq_offset;
+    s.seq_offset += seq_shift;
+    if (s.pending) {  // read ahead at construction
+      s.pending->stamp_ns += shift_ns;
+      s.pending->seq += seq_shift;
+    }
+  }
+}
+
 std::optional<int64_t> DatasetPlayer::peek_stamp_ns() {
   std::optional<int64_t> best;
   for (std::size_t i = 0; i < streams_.size(); ++i) {

@@ -10,6 +10,7 @@
 #include <Features.h>
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -44,6 +45,11 @@ class DatasetPlayer {
   [[nodiscard]] uint64_t missing() const { return missing_; }
   [[nodiscard]] uint64_t corrupt() const { return corrupt_; }
   [[nodiscard]] uint64_t loops() const { return loops_; }
+  /// Continues a stream another replay left at `last_stamp_ns` (the newest stamp it published) with
+  /// `last_seq` (camera name -> its last seq): the dataset plays from its start again, as a new pass
+  /// of a loop does, its first frame one frame period after `last_stamp_ns` and every camera's seqs
+  /// after its last one (a camera not in `last_seq` keeps its own). Call before the first frame.
+  void continue_after(int64_t last_stamp_ns, const std::map<std::string, uint64_t>& last_seq);
   /// Frames per pass, all cameras (-1 when a video's length is unknown).
   [[nodiscard]] long frames_per_pass() const { return frames_per_pass_; }
 

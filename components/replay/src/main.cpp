@@ -15,6 +15,7 @@
 #include "dataset_player.hpp"
 #include "lockstep_window.hpp"
 #include "replay_mode.hpp"
+#include "stream_position.hpp"
 
 #include <unistd.h>
 
@@ -51,6 +52,9 @@ struct Replay {
   bool pumping = false;
   std::string dataset_name;
   std::unique_ptr<conbe::rt::ThrottledLog> skipped_log;  // one line per second per camera and kind, with counts
+  std::string position_file;  // where the stream is (stream_position.hpp); empty: not kept
+  conbe::replay::StreamPosition position;
+  bool position_write_failed = false;
 
   void report_counts() {
     node->set_value("published_frames", static_cast<double>(published));
@@ -117,6 +121,14 @@ struct Replay {
       frame->features.frame().source_publish_time_ns(conbe::rt::wall_clock_ns());
       publishers[frame->camera].publish(frame->features);
       ++published;
+      if (!position_file.empty()) {
+        position.stamp_ns = frame->stamp_ns;
+        position.seq[player->camera(frame->camera).name] = frame->seq;
+        if (!conbe::replay::write_stream_position(position_file, position) && !position_write_failed) {
+          position_write_failed = true;
+          node->log().error("cannot write the stream position to ", position_file, ": a restart would start the stream's time again");
+        }
+      }
       if (lockstep_index && frame->camera == *lockstep_index) window.published(frame->seq);
       if (published % 30 == 0) report_counts();
     }
@@ -176,6 +188,9 @@ int main(int argc, char** argv) {
       .number("wait_timeout_s", 20.0, 0.0, 600.0, "s", "how long to wait for the graph (lockstep fails after it)")
       .number("end_timeout_s", 10.0, 0.0, 600.0, "s", "how long to wait for the last frame to come out")
       .flag("progress", true, "a progress line on stderr when it is a terminal")
+      .text("state_file", std::string(""),
+            "the stream position (last stamp and seqs), written after every frame; a replay that finds it at "
+            "start continues the stream's time after it (sim.yaml: ${run_dir}/replay_position.yaml); empty: none")
       .integer("max_image_pixels", conbe::vision::kDefaultMaxImagePixels, 1, int64_t{1} << 31, "px",
                "a frame whose file announces more pixels is corrupt and not decoded");
   return conbe::rt::run_component("replay", params, argc, argv, [](conbe::rt::Node& node) {
@@ -194,6 +209,18 @@ int main(int argc, char** argv) {
     r->player = std::make_unique<conbe::replay::DatasetPlayer>(manifest, p.get_strings("cameras"), vision, p.get_bool("loop"),
                                                                p.get_int("max_image_pixels"));
     r->dataset_name = "'" + manifest.name + "' (" + manifest.folder + ")";
+    if (const std::string f = p.get_string("state_file"); !f.empty()) {
+      r->position_file = p.resolve_path(f);
+      // A restart (the launcher's, after a crash): the stream's time goes on, it does not start again.
+      if (const auto last = conbe::replay::read_stream_position(r->position_file)) {
+        r->player->continue_after(last->stamp_ns, last->seq);
+        r->position = *last;
+        std::ostringstream seqs;
+        for (const auto& [camera, seq] : last->seq) seqs << " " << camera << " " << seq;
+        node.log().info("continuing the stream of ", r->position_file, " after stamp ", last->stamp_ns, " ns (last seq",
+                        seqs.str(), ")");
+      }
+    }
     r->skipped_log = std::make_unique<conbe::rt::ThrottledLog>(node.log());
 
     std::vector<std::string> graph;
