@@ -1,0 +1,112 @@
+// conbe-stall-detector: watches the frames on the chain's topics (FrameRef of every sample) and fails
+// the run at once when they stop reaching the end of the chain (frame_progress.hpp), naming the last
+// stage each frame reached. In bringup/sim.yaml (restart: never), so a whole-robot run or test that
+// stalls ends with exit code 1 and the stall line instead of hanging. The clock it reads (steady)
+// only decides when to give up; it computes nothing the robot uses.
+#include "conbe/runtime/node.hpp"
+#include "conbe/runtime/time.hpp"
+#include "conbe/stall_detector/frame_progress.hpp"
+
+#include <chrono>
+#include <functional>
+#include <map>
+#include <memory>
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+namespace rt = conbe::rt;
+
+struct Detector {
+  explicit Detector(conbe::stall::FrameProgressConfig c) : progress(std::move(c)) {}
+  conbe::stall::FrameProgress progress;
+  Clock::time_point start = Clock::now();
+  bool stalled = false;
+  [[nodiscard]] double now_s() const { return std::chrono::duration<double>(Clock::now() - start).count(); }
+};
+
+template <class T> void watch_frames(rt::Node& node, const std::string& topic, const std::shared_ptr<Detector>& d) {
+  node.subscribe<T>(topic, rt::Qos::Pipeline, [d, topic](const T& m) {
+    d->progress.on_frame(topic, m.frame().header().frame_id(), m.frame().seq(), rt::to_ns(m.frame().header().stamp()),
+                         d->now_s());
+  });
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  rt::Parameters params;
+  params
+      .texts("chain",
+             std::vector<std::string>{"features/head", "features/hand", "dopamine", "motivation", "factors", "emotion",
+                                      "behavior", "joint_targets/arm", "joint_targets/head"},
+             "the frame topics in chain order")
+      .texts("entry_topics", std::vector<std::string>{"features/head", "features/hand"}, "where frames enter the chain")
+      .texts("terminal_topics", std::vector<std::string>{"behavior"},
+             "the end of the chain: a new frame must reach one of them within stall_after_s")
+      .texts("live_topics", std::vector<std::string>{"joint_targets/arm", "joint_targets/head"},
+             "topics that must publish something (resends count) within stall_after_s while frames enter; "
+             "eyes/image is allowed too")
+      .number("stall_after_s", 10.0, 0.1, 3600.0, "s", "how long frames may not get through before the run fails")
+      .number("report_period_s", 0.0, 0.0, 3600.0, "s", "a progress line (topic=count:seq:stamp_ns) this often; 0: none");
+  return rt::run_component("stall_detector", params, argc, argv, [](rt::Node& node) {
+    const auto& p = node.params();
+    conbe::stall::FrameProgressConfig c;
+    c.chain = p.get_strings("chain");
+    c.entry = p.get_strings("entry_topics");
+    c.terminal = p.get_strings("terminal_topics");
+    c.live = p.get_strings("live_topics");
+    c.stall_after_s = p.get_double("stall_after_s");
+    auto d = std::make_shared<Detector>(c);
+    using namespace conbe_msgs::msg;
+    const std::map<std::string, std::function<void(const std::string&)>> by_type = {
+        {"head", [&](const std::string& t) { watch_frames<Features>(node, t, d); }},
+        {"hand", [&](const std::string& t) { watch_frames<Features>(node, t, d); }},
+        {"dopamine", [&](const std::string& t) { watch_frames<Dopamine>(node, t, d); }},
+        {"motivation", [&](const std::string& t) { watch_frames<Motivation>(node, t, d); }},
+        {"factors", [&](const std::string& t) { watch_frames<Factors>(node, t, d); }},
+        {"emotion", [&](const std::string& t) { watch_frames<EmotionState>(node, t, d); }},
+        {"behavior", [&](const std::string& t) { watch_frames<BehaviorState>(node, t, d); }},
+        {"arm", [&](const std::string& t) { watch_frames<JointTargets>(node, t, d); }},
+        {"image", [&](const std::string& t) {
+           // The eyes' image carries the stamp of the emotion it shows: a stamp, no frame.
+           node.subscribe<sensor_msgs::msg::Image>(t, rt::Qos::Sensor, [d, t](const sensor_msgs::msg::Image& m) {
+             d->progress.on_frame(t, m.header().frame_id(), 0, rt::to_ns(m.header().stamp()), d->now_s());
+           });
+         }},
+    };
+    std::vector<std::string> topics = c.chain;
+    for (const auto& t : c.live)
+      if (std::find(topics.begin(), topics.end(), t) == topics.end()) topics.push_back(t);
+    for (const auto& t : c.entry)
+      if (std::find(c.chain.begin(), c.chain.end(), t) == c.chain.end())
+        throw rt::ConfigError("parameter 'entry_topics': '" + t + "' is not in 'chain'");
+    for (const auto& t : c.terminal)
+      if (std::find(c.chain.begin(), c.chain.end(), t) == c.chain.end())
+        throw rt::ConfigError("parameter 'terminal_topics': '" + t + "' is not in 'chain'");
+    for (const auto& topic : topics) {
+      std::string base = topic.substr(topic.find_last_of('/') + 1);
+      if (topic.rfind("joint_targets/", 0) == 0) base = "arm";
+      const auto it = by_type.find(base);
+      if (it == by_type.end())
+        throw rt::ConfigError("parameter 'chain'/'live_topics': '" + topic +
+                              "' is not a topic the detector knows (features/*, dopamine, motivation, factors, emotion, "
+                              "behavior, joint_targets/*, eyes/image)");
+      it->second(topic);
+    }
+    node.every(std::chrono::milliseconds(200), [d, &node] {
+      if (d->stalled) return;
+      if (const auto stall = d->progress.check(d->now_s())) {
+        d->stalled = true;
+        node.log().error(*stall);
+        node.set_status(rt::Health::Error, "stalled");
+        node.shutdown(1);
+      }
+    });
+    if (const double period = p.get_double("report_period_s"); period > 0)
+      node.every(std::chrono::nanoseconds(static_cast<int64_t>(period * 1e9)),
+                 [d, &node] { node.log().info(d->progress.progress_line()); });
+    node.on_stop([d, &node] { node.log().info(d->progress.progress_line()); });
+    node.set_status(rt::Health::Ok, "watching");
+  }, rt::NodeOptions::described("Fails the run when frames stop reaching the end of the chain, naming the last stage each frame reached"));
+}
