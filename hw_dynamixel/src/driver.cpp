@@ -302,21 +302,24 @@ TargetResult Driver::set_targets(const TargetCommand& cmd, Clock::time_point now
         return TargetResult::RejectedStale;
       }
     }
-    for (const auto& [index, g] : goals) {
-      pending_[index] = Pending{true, g};
-      last_accepted_[index] = std::make_pair(g, now);
-    }
-    // A frame counts once, with the first goals derived from it: motion resends its latest targets
-    // (with their frame) at a minimum rate, and those resends are not a new frame's latency. Frames
+    // A frame counts once, with the first goals it changed: motion resends its latest targets at a
+    // minimum rate, with the newest frame it derived them from, and a frame that changed no goal
+    // (a resend, or an input that left the targets as they were) has no latency to the bus. Frames
     // are published in time order, so "new" is "newer than any frame counted for these joints" (a
     // window of recent frames counted a resend again once enough other frames had passed).
     if (newest_counted_frame_ns_.size() != joints_.size()) newest_counted_frame_ns_.assign(joints_.size(), INT64_MIN);
     bool new_frame = false;
     for (const auto& [index, g] : goals) {
-      if (cmd.source_publish_time_ns > newest_counted_frame_ns_[index]) {
+      const auto& last = last_accepted_[index];
+      const bool changes = !last || !(last->first == g);
+      if (changes && cmd.source_publish_time_ns > newest_counted_frame_ns_[index]) {
         newest_counted_frame_ns_[index] = cmd.source_publish_time_ns;
         new_frame = true;
       }
+    }
+    for (const auto& [index, g] : goals) {
+      pending_[index] = Pending{true, g};
+      last_accepted_[index] = std::make_pair(g, now);
     }
     if (new_frame) pending_latency_.push_back(LatencySample{cmd.frame_seq, cmd.source_publish_time_ns, 0});
     ++targets_accepted_;

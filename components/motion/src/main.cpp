@@ -3,7 +3,8 @@
 //   out: joint_targets/arm (arm_joint1..7), joint_targets/head (head_yaw, head_pitch), Qos::Command
 // Targets are computed from the input stamps only (MotionController); each message is published as
 // soon as an input changes it, and republished at min_rate_hz otherwise (a wall-clock timer that only
-// decides when to resend, never what). Each carries the FrameRef of the input it last derived from.
+// decides when to resend, never what). Each carries the FrameRef of the newest input it was derived
+// from (an input that left it unchanged derived it again).
 // Nothing is published before the first input.
 #include "conbe/motion/motion_controller.hpp"
 #include "conbe/runtime/node.hpp"
@@ -77,23 +78,23 @@ struct MotionProcess {
   void send_arm() { send(arm, ctl.arm_position_rad(), ctl.arm_speed_rad_s(), arm_torque); }
   void send_head() { send(head, ctl.head_position_rad(), ctl.head_speed_rad_s(), head_torque); }
 
-  /// After an input derived from `frame`: publish whatever it changed.
+  /// After an input derived from `frame`: publish whatever it changed. Both targets were derived
+  /// again from this input, changed or not, so they carry its frame from now on (the resends too):
+  /// hw_dynamixel refuses targets derived from frames older than its watchdog timeout, and a
+  /// target the robot keeps while the ball stays put is not stale (issue 13: a restarted
+  /// hw_dynamixel refused the latched arm targets' resends for seconds).
   void after_input(const FrameRef& frame) {
     // A new emotion changes the speed limits alone: that is a change too.
     const bool arm_changed =
         !arm.has_frame || ctl.arm_position_rad() != arm.last_sent || ctl.arm_speed_rad_s() != arm.last_speed;
     const bool head_changed =
         !head.has_frame || ctl.head_position_rad() != head.last_sent || ctl.head_speed_rad_s() != head.last_speed;
-    if (arm_changed) {
-      arm.frame = frame;
-      arm.has_frame = true;
-      send_arm();
-    }
-    if (head_changed) {
-      head.frame = frame;
-      head.has_frame = true;
-      send_head();
-    }
+    arm.frame = frame;
+    arm.has_frame = true;
+    head.frame = frame;
+    head.has_frame = true;
+    if (arm_changed) send_arm();
+    if (head_changed) send_head();
   }
 
   /// Runs every period / 2: resends what has not been sent for (nearly) a period, so the idle rate is

@@ -244,6 +244,25 @@ TEST(HwDriver, AFrameCountsOnceThoughItsTargetsAreResent) {
   EXPECT_NEAR(seen[1].latency_s(), 0.010, 1e-12);
 }
 
+TEST(HwDriver, AFrameThatChangesNoGoalIsNoLatencySample) {
+  // Motion's resends carry the newest frame it derived its (unchanged) targets from: no goal moved,
+  // so there is no frame-to-bus latency to count (it would be the resend period).
+  Rig rig;
+  rig.start();
+  std::vector<LatencySample> seen;
+  rig.driver.on_latency_sample([&seen](const LatencySample& s) { seen.push_back(s); });
+  rig.wall_ns = 5'000'000'000;
+  (void)rig.driver.set_targets(cmd({"arm_joint1"}, {0.1}, 42, 4'998'000'000), Clock::now());
+  (void)rig.driver.cycle(Clock::now());
+  (void)rig.driver.set_targets(cmd({"arm_joint1"}, {0.1}, 45, 4'999'000'000), Clock::now());  // same goal
+  (void)rig.driver.cycle(Clock::now());
+  (void)rig.driver.set_targets(cmd({"arm_joint1"}, {0.3}, 46, 4'999'500'000), Clock::now());
+  (void)rig.driver.cycle(Clock::now());
+  ASSERT_EQ(seen.size(), 2u);
+  EXPECT_EQ(seen[0].frame_seq, 42u);
+  EXPECT_EQ(seen[1].frame_seq, 46u);
+}
+
 TEST(HwDriver, AResentFrameDoesNotCountAgainAfterManyOtherFrames) {
   // Issue 13: the head's targets kept one frame while 64+ arm frames passed; its resend was counted
   // again (a false latency of seconds). Each frame counts once, however many frames pass between.
@@ -255,7 +274,8 @@ TEST(HwDriver, AResentFrameDoesNotCountAgainAfterManyOtherFrames) {
   (void)rig.driver.set_targets(cmd({"head_yaw"}, {0.1}, 7, 4'999'000'000), Clock::now());
   (void)rig.driver.cycle(Clock::now());
   for (uint64_t k = 0; k < 100; ++k) {
-    (void)rig.driver.set_targets(cmd({"arm_joint1"}, {0.1}, 100 + k, 5'000'000'000 + static_cast<int64_t>(k) * 1000), Clock::now());
+    (void)rig.driver.set_targets(cmd({"arm_joint1"}, {0.1 + 0.01 * static_cast<double>(k)}, 100 + k,
+                                     5'000'000'000 + static_cast<int64_t>(k) * 1000), Clock::now());
     (void)rig.driver.cycle(Clock::now());
     (void)rig.driver.set_targets(cmd({"head_yaw"}, {0.1}, 7, 4'999'000'000), Clock::now());  // resent
     (void)rig.driver.cycle(Clock::now());
