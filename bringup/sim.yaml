@@ -2,7 +2,8 @@
 #   conbe-launch bringup/sim.yaml dataset:=build/datasets/condition1 [mode:=lockstep]
 # Started in this order, each once the previous one is set up, so that no frame is published before
 # its consumers exist; stopped in reverse order (replay first, the hardware and its bus last).
-# Every component but replay restarts on failure (up to 5 times): a crash of one does not stop the robot. A
+# Every component restarts on failure (up to 5 times): a crash of one does not stop the robot (a
+# restarted replay continues the stream's time from ${run_dir}/replay_position.yaml). A
 # SIGKILLed hw_dynamixel leaves the servos' torque on until it is back (nothing in software can do
 # otherwise); see docs/architecture.md for what each restart means.
 description: replay (both cameras) -> dopamine -> motivation -> cognition -> emotion -> behavior -> motion -> hw_dynamixel on conbe-dxl-sim; eyes headless
@@ -51,11 +52,17 @@ components:
     executable: conbe-dopamine
     restart: on-failure          # a crashed or SIGKILLed component comes back (backoff 0.5 s, doubled)
     params: config/dopamine.yaml
+  - name: stall_detector
+    executable: conbe-stall-detector
+    # No restart: a run whose frames stop reaching the end of the chain (behavior) for stall_after_s,
+    # or whose motion stops publishing, fails at once with one line naming the last stage each
+    # frame reached (docs/architecture.md), instead of hanging.
+    overrides: ["stall_after_s:=10"]
   - name: replay
     executable: conbe-replay
-    # No restart: a restarted replay would start the stream's time at 0 again, and motion ignores
-    # inputs older than its last step (issue 13, not done yet); its failure ends the run instead.
+    restart: on-failure          # continues the stream's time from its state file (no stamp goes back)
     params: config/replay.yaml
-    # Wait until the whole chain is connected before the first frame.
-    overrides: ["graph_topics:=[dopamine, motivation, factors, emotion, behavior, joint_targets/arm, joint_targets/head]"]
+    # Wait until the whole chain is connected before the first frame; keep the stream position.
+    overrides: ["graph_topics:=[dopamine, motivation, factors, emotion, behavior, joint_targets/arm, joint_targets/head]",
+                "state_file:=${run_dir}/replay_position.yaml"]
     on_exit: shutdown              # the end of the dataset ends the run
