@@ -218,7 +218,11 @@ class Run {
       begin_shutdown(exit_code_);
       return;
     }
-    const bool restart = c.spec.restart == RestartPolicy::Always || (!clean && c.spec.restart == RestartPolicy::OnFailure);
+    // Exit code 2 is a usage or configuration error (every conbe executable, command_line.hpp): the
+    // same command would fail the same way, so it is never restarted.
+    const bool config_error = WIFEXITED(status) && WEXITSTATUS(status) == 2;
+    const bool restart = !config_error && (c.spec.restart == RestartPolicy::Always ||
+                                           (!clean && c.spec.restart == RestartPolicy::OnFailure));
     if (restart && c.restarts < c.spec.max_restarts) {
       const double delay_s = std::min(8.0, c.spec.backoff_s * static_cast<double>(1 << std::min(c.restarts, 16)));
       ++c.restarts;
@@ -235,7 +239,9 @@ class Run {
     }
     c.state = State::Failed;
     log_.error("component '", c.spec.name, "' ", describe_status(status),
-               restart ? " and has no restarts left" : "", ": it failed for good, stopping the launch");
+               restart ? " and has no restarts left" : "",
+               config_error && c.spec.restart != RestartPolicy::Never ? " (a configuration error: not restarted)" : "",
+               ": it failed for good, stopping the launch");
     begin_shutdown(1);
   }
 

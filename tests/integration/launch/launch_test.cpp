@@ -102,6 +102,16 @@ TEST_F(Launch, RestartsACrashedComponentWithBackoffThenFailsForGood) {
   EXPECT_THAT(out, HasSubstr("component 'flaky' exited with code 3 and has no restarts left: it failed for good"));
 }
 
+TEST_F(Launch, AConfigurationErrorIsNotRestarted) {
+  // Exit code 2 (a bad parameter, a missing file): the same command fails the same way again.
+  const std::string bad = script("bad.sh", "#!/bin/sh\necho \"start $NAME $$\" >> \"$EVENTS\"\nexit 2\n");
+  Process launch({bin("conbe-launch"),
+                  launch_file(component("misconfigured", bad, "    ready: started\n    restart: on-failure\n    backoff_s: 0.05\n"))});
+  EXPECT_EQ(launch.wait(20s), 1) << launch.output();
+  EXPECT_THAT(launch.output(), HasSubstr("component 'misconfigured' exited with code 2 (a configuration error: not restarted)"));
+  EXPECT_EQ(count(read_file(events()), "start misconfigured"), 1);
+}
+
 TEST_F(Launch, AlwaysRestartsEvenACleanExit) {
   const std::string once = script("once.sh", "#!/bin/sh\necho \"start $NAME\" >> \"$EVENTS\"\nexit 0\n");
   Process launch({bin("conbe-launch"),

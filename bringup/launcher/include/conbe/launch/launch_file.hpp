@@ -8,7 +8,8 @@
 //       params: config/dxl_sim.yaml # relative to the launch file; passed as --params
 //       args: [--link, "${run_dir}/dxl"]
 //       overrides: ["port:=${run_dir}/dxl"]
-//       restart: never              # never | on-failure | always
+//       restart: never              # never | on-failure | always (exit code 2, a configuration
+//                                   # error, is never restarted)
 //       max_restarts: 5             # then it has failed for good
 //       backoff_s: 0.5              # first delay before a restart, doubled each time (max 8 s)
 //       ready: notify               # started | notify: start the next component only once this one
