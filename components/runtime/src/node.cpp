@@ -481,7 +481,25 @@ class NodeImpl {
     }
     spinning_ = false;
     run_stop_hooks();
+    // After the stop hooks (a log line must never delay hw_dynamixel's torque-off): what went through
+    // each topic, for soaks and benchmarks (conbe-bench-soak compares published and received).
+    log_.info(sample_summary());
     return executor_.exit_code();
+  }
+
+  /// "samples: published TOPIC=N ... received TOPIC=N lost=L ..." (DDS topic names; lost: the
+  /// reader's SAMPLE_LOST count, samples a reliable writer gave up on, e.g. overwritten keep-last).
+  std::string sample_summary() {
+    std::ostringstream s;
+    s << "samples:";
+    std::lock_guard lock(mutex_);
+    for (const auto& w : writers_) s << " published " << w->topic() << "=" << w->written();
+    for (const auto& r : readers_) {
+      dds::SampleLostStatus lost;
+      r->reader->get_sample_lost_status(lost);
+      s << " received " << r->reader->get_topicdescription()->get_name() << "=" << r->received << " lost=" << lost.total_count;
+    }
+    return s.str();
   }
 
   void drain(size_t source) {
