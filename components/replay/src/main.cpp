@@ -21,6 +21,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -193,7 +194,8 @@ int main(int argc, char** argv) {
             "start continues the stream's time after it (sim.yaml: ${run_dir}/replay_position.yaml); empty: none")
       .integer("max_image_pixels", conbe::vision::kDefaultMaxImagePixels, 1, int64_t{1} << 31, "px",
                "a frame whose file announces more pixels is corrupt and not decoded");
-  return conbe::rt::run_component("replay", params, argc, argv, [](conbe::rt::Node& node) {
+  std::string position_file;  // removed after a clean end: only a crash leaves it for the restart
+  const int code = conbe::rt::run_component("replay", params, argc, argv, [&position_file](conbe::rt::Node& node) {
     const auto& p = node.params();
     auto r = std::make_shared<Replay>();
     r->node = &node;
@@ -211,6 +213,7 @@ int main(int argc, char** argv) {
     r->dataset_name = "'" + manifest.name + "' (" + manifest.folder + ")";
     if (const std::string f = p.get_string("state_file"); !f.empty()) {
       r->position_file = p.resolve_path(f);
+      position_file = r->position_file;
       // A restart (the launcher's, after a crash): the stream's time goes on, it does not start again.
       if (const auto last = conbe::replay::read_stream_position(r->position_file)) {
         r->player->continue_after(last->stamp_ns, last->seq);
@@ -272,4 +275,10 @@ int main(int argc, char** argv) {
     node.set_status(conbe::rt::Health::Ok, "playing");
     node.every(std::chrono::milliseconds(1), [r] { r->pump(); r->finish_if_done(); });
   }, conbe::rt::NodeOptions::described("Stands in for both cameras: plays a dataset (docs/dataset.md) as features/{head,hand}"));
+  // The end of the dataset or an orderly stop (SIGINT/SIGTERM): the next replay is a new stream.
+  if (code == 0 && !position_file.empty()) {
+    std::error_code ignored;
+    std::filesystem::remove(position_file, ignored);
+  }
+  return code;
 }
