@@ -9,6 +9,8 @@ namespace conbe::stall {
 
 FrameProgress::FrameProgress(FrameProgressConfig config) : config_(std::move(config)) {
   for (std::size_t i = 0; i < config_.chain.size(); ++i) stage_index_[config_.chain[i]] = i;
+  for (const auto& t : config_.terminal)
+    if (const auto it = stage_index_.find(t); it != stage_index_.end()) path_end_ = std::max(path_end_, it->second);
   for (const auto& t : config_.chain) topics_[t];
   for (const auto& t : config_.live) topics_[t];
 }
@@ -45,7 +47,9 @@ void FrameProgress::on_frame(const std::string& topic, const std::string& frame_
     auto& recent = recent_[frame_id];
     recent.push_back({seq, stage == stage_index_.end() ? 0 : stage->second});
     while (recent.size() > config_.recent_frames) recent.pop_front();
-  } else if (stage != stage_index_.end()) {
+  } else if (stage != stage_index_.end() && stage->second <= path_end_) {
+    // Stages after the end of the chain (motion's targets, which take the features directly) are
+    // no measure of how far a frame got through it.
     for (auto& r : recent_[frame_id])
       if (r.seq == seq) r.stage = std::max(r.stage, stage->second);
   }
@@ -97,6 +101,8 @@ std::string FrameProgress::report(const std::string& why) const {
   // Per camera: the newest frame on each stage that carries it, and where the newest entered frame stopped.
   for (const auto& [camera, recent] : recent_) {
     if (recent.empty()) continue;
+    // A camera whose frames never reach the end (the head's) is not what stalled.
+    if (!last_terminal_s_.empty() && !last_terminal_s_.count(camera)) continue;
     s << " " << camera << ":";
     for (const auto& topic : config_.chain) {
       const TopicProgress& t = topics_.at(topic);

@@ -8,6 +8,10 @@
 
 #include <gtest/gtest.h>
 
+#include <signal.h>
+
+#include <filesystem>
+
 using namespace std::chrono_literals;
 
 namespace {
@@ -61,3 +65,37 @@ TEST(ReplayModes, BundledParameterFileRunsLockstep) {
 }
 
 }  // namespace
+
+TEST(ReplayModes, ARestartedReplayContinuesTheStreamsTimeFromItsStateFile) {
+  // Issue 13: a SIGKILLed replay restarted with the same state_file goes on after the last stamp and
+  // seq it published (motion ignores inputs older than its last step); a clean end removes the file.
+  conbe::testing::TempDir dir;
+  const auto ds = small_dataset(dir, 1.0);  // 30 frames per camera
+  const std::string state = dir.file("replay_position.yaml");
+  conbe::testing::PipelineRecorder recorder;
+  conbe::testing::Process dopamine({conbe::testing::bin("conbe-dopamine")});
+  conbe::testing::Process motivation({conbe::testing::bin("conbe-motivation")});
+  ASSERT_TRUE(recorder.wait_for_publishers({"rt/conbe/dopamine", "rt/conbe/motivation"}, 20s));
+  {
+    conbe::testing::Process first({conbe::testing::bin("conbe-replay"), "dataset:=" + ds, "mode:=scaled", "speed:=2",
+                                   "loop:=true", "state_file:=" + state});
+    ASSERT_TRUE(recorder.wait_for_motivation(10, 60s)) << first.output();
+    first.signal(SIGKILL);
+    ASSERT_EQ(first.wait(10s), 128 + SIGKILL);
+  }
+  ASSERT_TRUE(std::filesystem::exists(state));
+  const std::size_t before = recorder.motivation().size();
+  const auto last_before = recorder.motivation().back();
+  conbe::testing::Process second({conbe::testing::bin("conbe-replay"), "dataset:=" + ds, "mode:=scaled", "speed:=5",
+                                  "state_file:=" + state});
+  EXPECT_EQ(second.wait(60s), 0) << second.output();  // one pass, then a clean end
+  EXPECT_NE(second.output().find("continuing the stream of " + state), std::string::npos) << second.output();
+  ASSERT_TRUE(recorder.wait_for_motivation(before + 30, 30s)) << second.output();
+  const auto m = recorder.motivation();
+  for (std::size_t i = before; i < m.size(); ++i) {
+    EXPECT_GT(m[i].frame().seq(), last_before.frame().seq()) << i;
+    EXPECT_GT(conbe::rt::to_ns(m[i].frame().header().stamp()), conbe::rt::to_ns(last_before.frame().header().stamp())) << i;
+  }
+  EXPECT_EQ(motivation.output().find("stamp went back"), std::string::npos) << motivation.output();
+  EXPECT_FALSE(std::filesystem::exists(state));
+}

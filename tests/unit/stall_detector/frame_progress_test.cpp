@@ -53,10 +53,13 @@ TEST(FrameProgress, FramesStuckAfterAStageFailTheRunNamingTheLastStageEachReache
     hand_frame(p, k, k / 30.0, "behavior");
     p.on_sample("joint_targets/arm", k / 30.0);
   }
-  // The component between motivation and behavior stops (SIGSTOP): frames get to motivation only.
+  // The component between motivation and behavior stops (SIGSTOP): frames get to motivation only
+  // (and to motion, which takes the features directly: no measure of the chain).
   for (uint64_t k = 30; k < 300; ++k) {
     const double t = k / 30.0;
     hand_frame(p, k, t, "motivation");
+    p.on_frame("joint_targets/arm", "hand_camera", k, 0, t);
+    p.on_frame("features/head", "head_camera", k, 0, t);
     p.on_sample("joint_targets/arm", t);  // motion resends: alive
     if (t < 1.0 + 5.0) {
       EXPECT_FALSE(p.check(t)) << t;
@@ -65,8 +68,9 @@ TEST(FrameProgress, FramesStuckAfterAStageFailTheRunNamingTheLastStageEachReache
   const auto stall = p.check(10.0);
   ASSERT_TRUE(stall);
   EXPECT_THAT(*stall, HasSubstr("no new hand_camera frame reached behavior for"));
-  EXPECT_THAT(*stall, HasSubstr("hand_camera: features/hand #299 dopamine #299 motivation #299 behavior #29;"));
-  EXPECT_THAT(*stall, HasSubstr("last stage reached by frame #297 motivation #298 motivation #299 motivation"));
+  EXPECT_THAT(*stall, HasSubstr("hand_camera: features/hand #299 dopamine #299 motivation #299 behavior #29 joint_targets/arm #299;"));
+  EXPECT_THAT(*stall, HasSubstr("last stage reached by frame #297 motivation #298 motivation #299 motivation;"));
+  EXPECT_THAT(*stall, ::testing::Not(HasSubstr("head_camera")));  // its frames never reach behavior
 }
 
 TEST(FrameProgress, ALiveTopicThatFallsSilentWhileFramesEnterIsAStall) {

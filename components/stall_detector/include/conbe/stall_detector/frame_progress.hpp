@@ -12,8 +12,8 @@
 //     behavior as the end, are not waited for once another camera's have);
 //   - liveness: a live topic (one that publishes without new frames too, e.g. motion's resends)
 //     published nothing for stall_after_s while frames kept entering.
-// The report names, per camera, the newest frame seen on each stage and the stage where the newest
-// entered frame stopped, and the last stage each of the most recent frames reached.
+// The report names, per camera whose frames reach the end, the newest frame seen on each stage and
+// the last stage (up to the end of the chain) each of the most recent frames reached.
 
 #include <cstdint>
 #include <deque>
@@ -62,6 +62,7 @@ class FrameProgress {
   FrameProgressConfig config_;
   std::map<std::string, TopicProgress> topics_;
   std::map<std::string, std::size_t> stage_index_;  // topic -> position in chain
+  std::size_t path_end_ = 0;                         // the last terminal topic's position
   // Per camera, the most recent entered frames and the furthest stage each reached.
   struct Recent {
     uint64_t seq;
