@@ -244,6 +244,25 @@ TEST(HwDriver, AFrameCountsOnceThoughItsTargetsAreResent) {
   EXPECT_NEAR(seen[1].latency_s(), 0.010, 1e-12);
 }
 
+TEST(HwDriver, AFrameThatChangesNoGoalIsNoLatencySample) {
+  // Motion's resends carry the newest frame it derived its (unchanged) targets from: no goal moved,
+  // so there is no frame-to-bus latency to count (it would be the resend period).
+  Rig rig;
+  rig.start();
+  std::vector<LatencySample> seen;
+  rig.driver.on_latency_sample([&seen](const LatencySample& s) { seen.push_back(s); });
+  rig.wall_ns = 5'000'000'000;
+  (void)rig.driver.set_targets(cmd({"arm_joint1"}, {0.1}, 42, 4'998'000'000), Clock::now());
+  (void)rig.driver.cycle(Clock::now());
+  (void)rig.driver.set_targets(cmd({"arm_joint1"}, {0.1}, 45, 4'999'000'000), Clock::now());  // same goal
+  (void)rig.driver.cycle(Clock::now());
+  (void)rig.driver.set_targets(cmd({"arm_joint1"}, {0.3}, 46, 4'999'500'000), Clock::now());
+  (void)rig.driver.cycle(Clock::now());
+  ASSERT_EQ(seen.size(), 2u);
+  EXPECT_EQ(seen[0].frame_seq, 42u);
+  EXPECT_EQ(seen[1].frame_seq, 46u);
+}
+
 TEST(HwDriver, AResentFrameDoesNotCountAgainAfterManyOtherFrames) {
   // Issue 13: the head's targets kept one frame while 64+ arm frames passed; its resend was counted
   // again (a false latency of seconds). Each frame counts once, however many frames pass between.
@@ -255,7 +274,8 @@ TEST(HwDriver, AResentFrameDoesNotCountAgainAfterManyOtherFrames) {
   (void)rig.driver.set_targets(cmd({"head_yaw"}, {0.1}, 7, 4'999'000'000), Clock::now());
   (void)rig.driver.cycle(Clock::now());
   for (uint64_t k = 0; k < 100; ++k) {
-    (void)rig.driver.set_targets(cmd({"arm_joint1"}, {0.1}, 100 + k, 5'000'000'000 + static_cast<int64_t>(k) * 1000), Clock::now());
+    (void)rig.driver.set_targets(cmd({"arm_joint1"}, {0.1 + 0.01 * static_cast<double>(k)}, 100 + k,
+                                     5'000'000'000 + static_cast<int64_t>(k) * 1000), Clock::now());
     (void)rig.driver.cycle(Clock::now());
     (void)rig.driver.set_targets(cmd({"head_yaw"}, {0.1}, 7, 4'999'000'000), Clock::now());  // resent
     (void)rig.driver.cycle(Clock::now());
@@ -383,4 +403,92 @@ TEST(HwDriver, DeactivateTurnsEveryTorqueOff) {
   EXPECT_EQ(rig.driver.deactivate(), 3u);
   for (uint8_t id : {1, 2, 8}) EXPECT_EQ(rig.table(id)[reg::kTorqueEnable.address], 0);
   EXPECT_EQ(rig.driver.set_targets(cmd({"arm_joint1"}, {0.1}), Clock::now()), TargetResult::NotActive);
+}
+
+namespace {
+
+TargetCommand framed(std::vector<std::string> names, std::vector<double> pos, uint64_t seq, int64_t stamp_ns,
+                     int64_t publish_ns = 0, const std::string& frame_id = "hand_camera") {
+  TargetCommand c = cmd(std::move(names), std::move(pos), seq, publish_ns);
+  c.frame_id = frame_id;
+  c.stamp_ns = stamp_ns;
+  return c;
+}
+
+}  // namespace
+
+TEST(HwDriver, ATargetFromAFrameOlderThanTheWatchdogTimeoutInTheStreamMovesNothing) {
+  // Issue 13: no goal derived from a frame older than the watchdog timeout reaches the bus. The
+  // stream's own time decides (replay at any speed): 1.5 s behind the newest hand frame is stale.
+  DriverOptions o;
+  o.watchdog_timeout_s = 1.0;
+  Rig rig({}, o);
+  rig.start();
+  EXPECT_EQ(rig.driver.set_targets(framed({"arm_joint1"}, {0.5}, 100, 10'000'000'000), Clock::now()), TargetResult::Accepted);
+  (void)rig.driver.cycle(Clock::now());
+  EXPECT_EQ(rig.goal(1), dx().position_ticks(0.5));
+  // A new goal from a frame 1.5 s older: refused, counted, nothing written.
+  EXPECT_EQ(rig.driver.set_targets(framed({"arm_joint1"}, {-0.5}, 55, 8'500'000'000), Clock::now()), TargetResult::RejectedStale);
+  (void)rig.driver.cycle(Clock::now());
+  EXPECT_EQ(rig.goal(1), dx().position_ticks(0.5));
+  EXPECT_EQ(rig.driver.stats().targets_stale, 1u);
+  EXPECT_EQ(rig.driver.stats().targets_rejected, 1u);
+  // 0.9 s behind is not stale; the other camera's time is its own.
+  EXPECT_EQ(rig.driver.set_targets(framed({"arm_joint1"}, {0.2}, 97, 9'100'000'000), Clock::now()), TargetResult::Accepted);
+  EXPECT_EQ(rig.driver.set_targets(framed({"head_yaw"}, {0.3}, 3, 1'000'000, 0, "head_camera"), Clock::now()), TargetResult::Accepted);
+  (void)rig.driver.cycle(Clock::now());
+  EXPECT_EQ(rig.goal(1), dx().position_ticks(0.2));
+}
+
+TEST(HwDriver, ATargetWhoseFrameWasPublishedLongerAgoThanTheWatchdogTimeoutMovesNothing) {
+  DriverOptions o;
+  o.watchdog_timeout_s = 1.0;
+  Rig rig({}, o);
+  rig.start();
+  rig.wall_ns = 20'000'000'000;
+  // Published 2 s ago (a restarted motion acting on a latched sample, a queue that drained late).
+  EXPECT_EQ(rig.driver.set_targets(framed({"arm_joint1"}, {0.5}, 1, 1'000'000'000, 18'000'000'000), Clock::now()),
+            TargetResult::RejectedStale);
+  (void)rig.driver.cycle(Clock::now());
+  EXPECT_NE(rig.goal(1), dx().position_ticks(0.5));
+  EXPECT_EQ(rig.driver.set_targets(framed({"arm_joint1"}, {0.5}, 2, 1'033'000'000, 19'990'000'000), Clock::now()),
+            TargetResult::Accepted);
+  (void)rig.driver.cycle(Clock::now());
+  EXPECT_EQ(rig.goal(1), dx().position_ticks(0.5));
+  EXPECT_EQ(rig.driver.stats().targets_stale, 1u);
+
+  // Hosts whose clocks are not in step: the wall-clock check can be switched off (the stream's stays).
+  o.stale_by_publish_time = false;
+  Rig unsynced({}, o);
+  unsynced.start();
+  unsynced.wall_ns = 20'000'000'000;
+  EXPECT_EQ(unsynced.driver.set_targets(framed({"arm_joint1"}, {0.5}, 1, 1'000'000'000, 18'000'000'000), Clock::now()),
+            TargetResult::Accepted);
+}
+
+TEST(HwDriver, AStaleResendOfTheHeldGoalKeepsItUntilTheWatchdogButNeverMovesAJoint) {
+  // Motion resends its latest targets with the frame they came from when nothing changes (a ball at
+  // rest): they keep the goal the joint has, so an arm that waits for the next sighting is not held
+  // short of it. They never set a goal once the watchdog has held the joint.
+  DriverOptions o;
+  o.watchdog_timeout_s = 0.5;
+  Rig rig({}, o);
+  rig.start();
+  const auto t0 = Clock::now();
+  rig.wall_ns = 10'000'000'000;
+  EXPECT_EQ(rig.driver.set_targets(framed({"arm_joint1"}, {0.5}, 1, 1'000'000'000, 10'000'000'000), t0), TargetResult::Accepted);
+  (void)rig.driver.cycle(t0);
+  rig.wall_ns = 10'800'000'000;  // 0.8 s later: the frame is stale, the goal the same
+  EXPECT_EQ(rig.driver.set_targets(framed({"arm_joint1"}, {0.5}, 1, 1'000'000'000, 10'000'000'000), t0 + 400ms),
+            TargetResult::Accepted);
+  EXPECT_EQ(rig.driver.set_targets(framed({"arm_joint1"}, {0.6}, 1, 1'000'000'000, 10'000'000'000), t0 + 450ms),
+            TargetResult::RejectedStale);  // the same stale frame cannot move it
+  (void)rig.driver.cycle(t0 + 450ms);
+  EXPECT_EQ(rig.goal(1), dx().position_ticks(0.5));
+  // No target for longer than the timeout: the watchdog holds; the old goal is not taken up again.
+  (void)rig.driver.cycle(t0 + 1000ms);
+  EXPECT_EQ(rig.driver.stats().watchdog_trips, 3u);  // every joint
+  EXPECT_EQ(rig.driver.set_targets(framed({"arm_joint1"}, {0.5}, 1, 1'000'000'000, 10'000'000'000), t0 + 1100ms),
+            TargetResult::RejectedStale);
+  EXPECT_EQ(rig.driver.stats().targets_stale, 2u);
 }
