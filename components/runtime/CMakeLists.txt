@@ -21,6 +21,7 @@ add_library(conbe_runtime STATIC
   src/dds_config.cpp
   src/type_support.cpp
   src/raw_message.cpp
+  src/raw_json.cpp
   src/ros2msg.cpp
   src/schema_registry.cpp
   src/dds_entities.cpp

@@ -22,7 +22,7 @@ using namespace std::chrono_literals;
 
 // Not conbe's parser: the plain C Cyclone DDS peer of the interop test takes no arguments, and the
 // fuzzer's command line is libFuzzer's.
-const std::set<std::string> kForeign = {"conbe-interop-cyclone", "conbe-fuzz-status-parser"};
+const std::set<std::string> kForeign = {"conbe-interop-cyclone", "conbe-fuzz-status-parser", "conbe-fuzz-mcap-reader"};
 
 std::vector<std::string> executables() {
   std::vector<std::string> names;
@@ -65,6 +65,7 @@ std::vector<std::string> shipped_parameters(const std::string& executable) {
 const std::map<std::string, std::vector<std::string>> kSubcommands = {
     {"conbe-monitor", {"list", "echo", "hz", "robot"}},
     {"conbe-bench-pingpong", {"pong-runtime", "pong-raw"}},
+    {"conbe-mcap", {"info", "check", "cat"}},
 };
 
 class EveryExecutable : public ::testing::TestWithParam<std::string> {};

@@ -1,0 +1,20 @@
+#pragma once
+// CRC32 as MCAP uses it (the zlib / IEEE 802.3 one), computed incrementally over a stream of bytes.
+
+#include <cstddef>
+#include <cstdint>
+
+namespace conbe::mcap {
+
+class Crc32 {
+ public:
+  void update(const void* data, size_t size_bytes);
+  [[nodiscard]] uint32_t value() const { return crc_; }
+
+ private:
+  uint32_t crc_ = 0;  // zlib's crc32 state: 0 is the CRC of no bytes
+};
+
+[[nodiscard]] uint32_t crc32(const void* data, size_t size_bytes);
+
+}  // namespace conbe::mcap
