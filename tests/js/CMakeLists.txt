@@ -14,3 +14,13 @@ function(conbe_add_js_test name script)
 endfunction()
 
 conbe_add_js_test(Ros2MsgSchemas.EqualRos2sDefinitionsAndParseWithFoxglove ros2msg_schemas.test.js)
+
+# A recording of the sim robot (tests/replay/record leaves it in build/recordings) read by @mcap/core.
+if(TARGET conbe-record AND TARGET conbe-mcap)
+  add_test(NAME McapRecording.ReadByFoxglovesMcapAndCdrReaders
+           COMMAND ${NODE} ${CMAKE_CURRENT_SOURCE_DIR}/mcap_recording.test.js ${CMAKE_BINARY_DIR}/bin
+                   ${CMAKE_BINARY_DIR}/recordings/condition1.mcap ${CMAKE_BINARY_DIR}/recordings/condition1_recovered.mcap)
+  set_tests_properties(McapRecording.ReadByFoxglovesMcapAndCdrReaders PROPERTIES
+    FIXTURES_REQUIRED "js_tools;mcap_recording" LABELS integration TIMEOUT 300
+    ENVIRONMENT NODE_PATH=${CMAKE_BINARY_DIR}/js/node_modules)
+endif()

@@ -1,0 +1,145 @@
+// The whole robot (bringup/sim.yaml on condition 1) recorded by conbe-record, as a user would:
+//   every channel's count is what was published: the replay's frames (its "done: N frames published"),
+//   one dopamine and one motivation per hand-camera frame; each stamped message's publish time is its
+//   frame stamp; the metadata holds the launch file, the components' parameters, host and version;
+//   a second recorder, SIGKILLed while the robot runs, is rewritten by `conbe-record --recover` into a
+//   complete file whose messages on each topic are a contiguous run of the first recorder's.
+// The recordings stay in build/recordings for tests/js (Foxglove's reader). Nothing depends on timing.
+#include "conbe/mcap/reader.hpp"
+#include "conbe/record/frame_stamp.hpp"
+#include "conbe/testing/process.hpp"
+#include "conbe/testing/temp_dir.hpp"
+
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <filesystem>
+#include <map>
+#include <regex>
+#include <thread>
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+
+namespace {
+
+const std::string kSource = CONBE_SOURCE_DIR;
+const std::string kBuild = CONBE_BUILD_DIR;
+
+struct Recorded {
+  conbe::mcap::ScanResult scan;
+  std::map<std::string, std::vector<std::vector<uint8_t>>> data;  // topic -> messages in file order
+  std::map<std::string, std::vector<conbe::mcap::MessageHeader>> headers;
+};
+
+Recorded read_all(const std::string& file) {
+  Recorded r;
+  const auto reader = conbe::mcap::Reader::open(file);
+  r.scan = reader.scan([&](const conbe::mcap::MessageView& m) {
+    r.data[m.channel.topic].emplace_back(m.data.begin(), m.data.end());
+    r.headers[m.channel.topic].push_back(m.header);
+  });
+  return r;
+}
+
+uint64_t count(const Recorded& r, const std::string& topic) {
+  const auto it = r.data.find(topic);
+  return it == r.data.end() ? 0 : it->second.size();
+}
+
+}  // namespace
+
+TEST(RecordReplay, Condition1RecordedWholeAndAKilledRecorderRecovered) {
+  const fs::path out = fs::path(kBuild) / "recordings";
+  fs::create_directories(out);
+  const std::string full = (out / "condition1.mcap").string(), killed = (out / "condition1_killed.mcap").string(),
+                    recovered = (out / "condition1_recovered.mcap").string();
+  for (const auto& f : {full, killed, recovered}) fs::remove(f);
+
+  conbe::testing::Process recorder({conbe::testing::bin("conbe-record"), "-o", full, "launch_file:=" + kSource + "/bringup/sim.yaml"});
+  conbe::testing::Process victim({conbe::testing::bin("conbe-record"), "-o", killed, "chunk_interval_s:=0.2", "--topics",
+                                  "features/*", "dopamine", "emotion"});
+  ASSERT_TRUE(recorder.wait_for_output("recording to", 60s)) << recorder.output();
+  ASSERT_TRUE(victim.wait_for_output("recording to", 60s)) << victim.output();
+
+  const conbe::testing::TempDir dir;
+  conbe::testing::Process launch({conbe::testing::bin("conbe-launch"), kSource + "/bringup/sim.yaml", "--run-dir",
+                                  dir.file("run"), "dataset:=" + kBuild + "/datasets/condition1"});
+  // The victim dies as a SIGKILL leaves it: mid-run, once some chunks are on disk.
+  const auto deadline = std::chrono::steady_clock::now() + 300s;
+  while (launch.running() && std::chrono::steady_clock::now() < deadline) {
+    if (victim.running() && fs::exists(killed) && fs::file_size(killed) > 40'000) victim.signal(SIGKILL);
+    std::this_thread::sleep_for(50ms);
+  }
+  if (victim.running()) victim.signal(SIGKILL);
+  ASSERT_FALSE(launch.running()) << "the robot did not finish the dataset";
+  ASSERT_EQ(launch.wait(10s), 0) << launch.output();
+  std::this_thread::sleep_for(1s);  // the last samples on the wire reach the recorder
+  ASSERT_EQ(recorder.stop(), 0) << recorder.output();
+  EXPECT_EQ(victim.wait(10s), 128 + SIGKILL);
+
+  // What the replay says it published.
+  std::smatch done;
+  const std::string log = launch.output();
+  ASSERT_TRUE(std::regex_search(log, done, std::regex("done: ([0-9]+) frames published"))) << log;
+  const uint64_t frames = std::stoull(done[1]);
+
+  const Recorded r = read_all(full);
+  ASSERT_TRUE(r.scan.complete);
+  EXPECT_EQ(r.scan.header.profile, "ros2");
+  EXPECT_NE(recorder.output().find(" 0 dropped"), std::string::npos) << recorder.output();
+  const uint64_t hand = count(r, "/conbe/features/hand");
+  EXPECT_EQ(count(r, "/conbe/features/head") + hand, frames);
+  EXPECT_EQ(count(r, "/conbe/dopamine"), hand);
+  EXPECT_EQ(count(r, "/conbe/motivation"), hand);
+  for (const char* t : {"/conbe/emotion", "/conbe/behavior", "/conbe/joint_targets/arm", "/conbe/joint_targets/head",
+                        "/conbe/factors", "/diagnostics"})
+    EXPECT_GT(count(r, t), 0u) << t;
+  // The summary agrees with the messages.
+  const auto summary = conbe::mcap::Reader::open(full).read_summary();
+  ASSERT_TRUE(summary);
+  EXPECT_EQ(summary->statistics->message_count, r.scan.counted.message_count);
+  EXPECT_EQ(summary->statistics->channel_message_counts, r.scan.counted.channel_message_counts);
+  for (const auto& [id, ch] : summary->channels) {
+    EXPECT_EQ(ch.message_encoding, "cdr");
+    EXPECT_EQ(summary->schemas.at(ch.schema_id).encoding, "ros2msg");
+    EXPECT_NE(ch.metadata.at("offered_qos_profiles").find("reliability:"), std::string::npos);
+  }
+  // Publish time: the frame stamp (dataset time), log time: when it came in (wall clock).
+  const auto& d = r.headers.at("/conbe/dopamine");
+  for (size_t i = 0; i < d.size(); ++i) {
+    EXPECT_EQ(d[i].publish_time_ns, conbe::record::leading_stamp_ns(r.data.at("/conbe/dopamine")[i]).value()) << i;
+    EXPECT_NE(d[i].publish_time_ns, d[i].log_time_ns) << i;
+    if (i > 0) {
+      EXPECT_GE(d[i].log_time_ns, d[i - 1].log_time_ns) << i;
+    }
+  }
+  // Metadata: what ran, where, which build.
+  std::map<std::string, conbe::mcap::Metadata> md;
+  for (const auto& m : r.scan.metadata) md[m.name] = m;
+  ASSERT_EQ(md.count("conbe") + md.count("launch") + md.count("parameters"), 3u);
+  EXPECT_FALSE(md["conbe"].metadata.at("host").empty());
+  EXPECT_NE(md["conbe"].metadata.at("version").find("commit"), std::string::npos);
+  EXPECT_NE(md["launch"].metadata.at("text").find("conbe-replay"), std::string::npos);
+  EXPECT_NE(md["parameters"].metadata.at("motion").find("config/motion.yaml"), std::string::npos);
+
+  // The SIGKILLed recording: no summary, not even a footer; --recover makes it whole.
+  EXPECT_THROW((void)conbe::mcap::Reader::open(killed).read_summary(), conbe::mcap::McapError);
+  conbe::testing::Process recover({conbe::testing::bin("conbe-record"), "--recover", killed, "-o", recovered});
+  ASSERT_EQ(recover.wait(60s), 0) << recover.output();
+  EXPECT_NE(recover.output().find("recovered "), std::string::npos) << recover.output();
+  const Recorded k = read_all(recovered);
+  ASSERT_TRUE(k.scan.complete);
+  ASSERT_GT(k.scan.counted.message_count, 0u);
+  ASSERT_TRUE(conbe::mcap::Reader::open(recovered).read_summary());
+  for (const auto& [topic, messages] : k.data) {
+    // A contiguous run of what the full recorder got on that topic (both subscribed before the first frame).
+    const auto& all = r.data.at(topic);
+    const auto start = std::find(all.begin(), all.end(), messages.front());
+    ASSERT_NE(start, all.end()) << topic;
+    ASSERT_LE(static_cast<size_t>(all.end() - start), all.size());
+    ASSERT_LE(messages.size(), static_cast<size_t>(all.end() - start)) << topic;
+    for (size_t i = 0; i < messages.size(); ++i) ASSERT_EQ(messages[i], *(start + static_cast<long>(i))) << topic << " " << i;
+  }
+  EXPECT_LT(k.scan.counted.message_count, r.scan.counted.message_count);
+}
