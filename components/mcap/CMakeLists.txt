@@ -55,3 +55,8 @@ if(TARGET conbe_runtime)
   add_executable(conbe-mcap src/mcap_main.cpp)
   target_link_libraries(conbe-mcap PRIVATE conbe_mcap conbe_runtime nlohmann_json::nlohmann_json CLI11::CLI11)
 endif()
+
+if(TARGET conbe_runtime)
+  add_executable(conbe-mcap-play src/play_main.cpp)
+  target_link_libraries(conbe-mcap-play PRIVATE conbe_mcap conbe_runtime CLI11::CLI11)
+endif()

@@ -4,6 +4,9 @@
 //   frame stamp; the metadata holds the launch file, the components' parameters, host and version;
 //   a second recorder, SIGKILLed while the robot runs, is rewritten by `conbe-record --recover` into a
 //   complete file whose messages on each topic are a contiguous run of the first recorder's.
+// Then conbe-mcap-play plays that recording back (x4) to a third recorder: every message of every
+// reliable volatile topic comes back byte for byte, in order; on latched (transient-local, keep-last 1)
+// and best-effort topics what comes back is an ordered subset (their QoS may replace or lose samples).
 // The recordings stay in build/recordings for tests/js (Foxglove's reader). Nothing depends on timing.
 #include "conbe/mcap/reader.hpp"
 #include "conbe/record/frame_stamp.hpp"
@@ -142,4 +145,40 @@ TEST(RecordReplay, Condition1RecordedWholeAndAKilledRecorderRecovered) {
     for (size_t i = 0; i < messages.size(); ++i) ASSERT_EQ(messages[i], *(start + static_cast<long>(i))) << topic << " " << i;
   }
   EXPECT_LT(k.scan.counted.message_count, r.scan.counted.message_count);
+}
+
+TEST(RecordReplay, PlayingTheRecordingBackGivesItsMessagesAgain) {
+  const fs::path out = fs::path(kBuild) / "recordings";
+  const std::string full = (out / "condition1.mcap").string(), replayed = (out / "condition1_played.mcap").string();
+  ASSERT_TRUE(fs::exists(full)) << "the test above writes it";
+  fs::remove(replayed);
+  conbe::testing::Process recorder({conbe::testing::bin("conbe-record"), "-o", replayed});
+  ASSERT_TRUE(recorder.wait_for_output("recording to", 60s)) << recorder.output();
+  conbe::testing::Process play({conbe::testing::bin("conbe-mcap-play"), full, "speed:=4"});
+  ASSERT_EQ(play.wait(300s), 0) << play.output();
+  EXPECT_NE(play.output().find("played "), std::string::npos) << play.output();
+  std::this_thread::sleep_for(1s);  // the last samples on the wire reach the recorder
+  ASSERT_EQ(recorder.stop(), 0) << recorder.output();
+
+  const Recorded original = read_all(full), again = read_all(replayed);
+  const auto summary = conbe::mcap::Reader::open(full).read_summary();
+  size_t exact = 0;
+  for (const auto& [id, ch] : summary->channels) {
+    const auto& before = original.data.at(ch.topic);
+    const auto it = again.data.find(ch.topic);
+    ASSERT_NE(it, again.data.end()) << ch.topic << " was not played";
+    const auto& after = it->second;
+    const std::string& qos = ch.metadata.at("offered_qos_profiles");
+    if (qos.find("reliability: reliable") != std::string::npos && qos.find("durability: volatile") != std::string::npos) {
+      EXPECT_EQ(after, before) << ch.topic << ": " << after.size() << " of " << before.size() << " messages";
+      ++exact;
+    } else {
+      size_t j = 0;  // an ordered subsequence
+      for (size_t i = 0; i < before.size() && j < after.size(); ++i)
+        if (before[i] == after[j]) ++j;
+      EXPECT_EQ(j, after.size()) << ch.topic << ": a played message is not in the recording, or out of order";
+      EXPECT_GT(after.size(), 0u) << ch.topic;
+    }
+  }
+  EXPECT_GE(exact, 6u);  // features, dopamine, motivation, factors, ... are reliable and volatile
 }
