@@ -7,6 +7,10 @@
 // Then conbe-mcap-play plays that recording back (x4) to a third recorder: every message of every
 // reliable volatile topic comes back byte for byte, in order; on latched (transient-local, keep-last 1)
 // and best-effort topics what comes back is an ordered subset (their QoS may replace or lose samples).
+// Last, the robot recomputes the run: sim.yaml with conbe-mcap-play (--topics features/*, 1x) in place
+// of the replay, recorded again: every emotion and behavior equals the recorded one bit for bit (the
+// chain computes from its inputs' stamps only); joint targets, which also follow the simulated
+// servos' feedback, are compared and reported, not asserted.
 // The recordings stay in build/recordings for tests/js (Foxglove's reader). Nothing depends on timing.
 #include "conbe/mcap/reader.hpp"
 #include "conbe/record/frame_stamp.hpp"
@@ -16,6 +20,9 @@
 #include <gtest/gtest.h>
 
 #include <csignal>
+#include <fstream>
+#include <iostream>
+#include <sstream>
 #include <filesystem>
 #include <map>
 #include <regex>
@@ -181,4 +188,57 @@ TEST(RecordReplay, PlayingTheRecordingBackGivesItsMessagesAgain) {
     }
   }
   EXPECT_GE(exact, 6u);  // features, dopamine, motivation, factors, ... are reliable and volatile
+}
+
+namespace {
+
+/// bringup/sim.yaml with conbe-mcap-play of `recording`'s camera inputs in place of the replay, with
+/// every path absolute (the file is written elsewhere).
+std::string launch_with_recorded_inputs(const std::string& recording) {
+  std::ifstream in(kSource + "/bringup/sim.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  const std::string bringup = kSource + "/bringup";
+  for (size_t at; (at = yaml.find("${config_dir}")) != std::string::npos;) yaml.replace(at, 13, bringup);
+  for (size_t at = 0; (at = yaml.find("params: config/", at)) != std::string::npos; at += 8) yaml.replace(at, 8, "params: " + bringup + "/");
+  const size_t replay = yaml.find("  - name: replay");
+  EXPECT_NE(replay, std::string::npos);
+  yaml = yaml.substr(0, replay) + "  - name: replay\n    executable: conbe-mcap-play\n    args: [\"" + recording +
+         "\", --topics, \"/conbe/features/*\", \"settle_s:=3\"]\n    on_exit: shutdown\n";
+  return yaml;
+}
+
+}  // namespace
+
+TEST(RecordReplay, TheRobotRecomputesTheRecordedEmotionsAndBehaviorsBitForBit) {
+  const fs::path out = fs::path(kBuild) / "recordings";
+  const std::string full = (out / "condition1.mcap").string(), recomputed = (out / "condition1_recomputed.mcap").string();
+  ASSERT_TRUE(fs::exists(full)) << "the first test writes it";
+  fs::remove(recomputed);
+  const conbe::testing::TempDir dir;
+  const std::string launch_file = dir.file("recorded_inputs.yaml");
+  std::ofstream(launch_file) << launch_with_recorded_inputs(full);
+
+  conbe::testing::Process recorder({conbe::testing::bin("conbe-record"), "-o", recomputed, "--topics", "emotion", "behavior",
+                                    "joint_targets/*", "features/*"});
+  ASSERT_TRUE(recorder.wait_for_output("recording to", 60s)) << recorder.output();
+  conbe::testing::Process launch({conbe::testing::bin("conbe-launch"), launch_file, "--run-dir", dir.file("run")});
+  ASSERT_EQ(launch.wait(300s), 0) << launch.output();
+  std::this_thread::sleep_for(1s);  // the last samples on the wire reach the recorder
+  ASSERT_EQ(recorder.stop(), 0) << recorder.output();
+
+  const Recorded original = read_all(full), again = read_all(recomputed);
+  for (const char* topic : {"/conbe/features/hand", "/conbe/features/head", "/conbe/emotion", "/conbe/behavior"}) {
+    ASSERT_EQ(again.data.count(topic), 1u) << topic;
+    EXPECT_EQ(again.data.at(topic).size(), original.data.at(topic).size()) << topic;
+    EXPECT_TRUE(again.data.at(topic) == original.data.at(topic)) << topic << " differs from the recording";
+  }
+  for (const char* topic : {"/conbe/joint_targets/arm", "/conbe/joint_targets/head"}) {
+    const auto& a = original.data.at(topic);
+    const auto& b = again.data.count(topic) ? again.data.at(topic) : std::vector<std::vector<uint8_t>>{};
+    size_t same = 0;
+    for (size_t i = 0; i < std::min(a.size(), b.size()); ++i) same += a[i] == b[i];
+    std::cout << topic << ": " << b.size() << " recomputed, " << a.size() << " recorded, " << same << " equal at the same index\n";
+  }
 }
