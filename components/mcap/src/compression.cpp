@@ -96,6 +96,18 @@ std::vector<uint8_t> lz4_decompress(std::span<const uint8_t> data, uint64_t size
 
 }  // namespace
 
+size_t compress_into(Compression c, std::span<const uint8_t> data, int zstd_level, std::vector<uint8_t>& buffer) {
+  if (c == Compression::None) return 0;
+  const size_t bound = c == Compression::Zstd ? ZSTD_compressBound(data.size()) : LZ4F_compressFrameBound(data.size(), nullptr);
+  if (buffer.size() < bound) buffer.resize(bound);
+  const size_t n = c == Compression::Zstd
+                       ? ZSTD_compress(buffer.data(), buffer.size(), data.data(), data.size(), zstd_level)
+                       : LZ4F_compressFrame(buffer.data(), buffer.size(), data.data(), data.size(), nullptr);
+  if (c == Compression::Zstd && ZSTD_isError(n)) throw CompressionError(std::string("zstd: ") + ZSTD_getErrorName(n));
+  if (c == Compression::Lz4 && LZ4F_isError(n)) throw CompressionError(std::string("lz4: ") + LZ4F_getErrorName(n));
+  return n;
+}
+
 std::vector<uint8_t> compress(Compression c, std::span<const uint8_t> data, int zstd_level) {
   switch (c) {
     case Compression::Zstd: return zstd_compress(data, zstd_level);

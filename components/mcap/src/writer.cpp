@@ -35,7 +35,7 @@ Writer::~Writer() {
   }
 }
 
-void Writer::write(const std::vector<uint8_t>& bytes) {
+void Writer::write(std::span<const uint8_t> bytes) {
   file_.write_all(bytes.data(), bytes.size());
   data_crc_.update(bytes.data(), bytes.size());
   offset_ += bytes.size();
@@ -87,41 +87,49 @@ void Writer::write_message(const MessageHeader& h, std::span<const uint8_t> data
 
 void Writer::flush_chunk() {
   if (chunk_records_.empty()) return;
-  const std::vector<uint8_t> compressed = compress(options_.compression, chunk_records_, options_.zstd_level);
-  std::vector<uint8_t> out;
-  out.reserve(compressed.size() + 64 + 32 * chunk_message_index_.size());
-  Encoder e(out);
-  const size_t at = e.begin_record(Opcode::Chunk);
+  // Written as three pieces without copying the records: the fields, the (compressed) records, the
+  // message indexes. A writer killed between them leaves a truncated chunk, which readers refuse.
+  const size_t compressed_bytes = compress_into(options_.compression, chunk_records_, options_.zstd_level, compressed_);
+  const std::span<const uint8_t> records = options_.compression == Compression::None
+                                               ? std::span<const uint8_t>(chunk_records_)
+                                               : std::span<const uint8_t>(compressed_.data(), compressed_bytes);
+  chunk_head_.clear();
+  Encoder e(chunk_head_);
+  e.u8(static_cast<uint8_t>(Opcode::Chunk));
+  const std::string field = compression_field(options_.compression);
+  e.u64(8 + 8 + 8 + 4 + 4 + field.size() + 8 + records.size());
   e.u64(chunk_has_messages_ ? chunk_start_ns_ : 0);
   e.u64(chunk_has_messages_ ? chunk_end_ns_ : 0);
   e.u64(chunk_records_.size());
   e.u32(crc32(chunk_records_.data(), chunk_records_.size()));
-  e.string(compression_field(options_.compression));
-  e.u64(compressed.size());
-  e.bytes(compressed.data(), compressed.size());
-  e.end_record(at);
+  e.string(field);
+  e.u64(records.size());
 
   ChunkIndex index;
   index.message_start_time_ns = chunk_has_messages_ ? chunk_start_ns_ : 0;
   index.message_end_time_ns = chunk_has_messages_ ? chunk_end_ns_ : 0;
   index.chunk_start_offset = offset_;
-  index.chunk_length = out.size();
-  index.compression = compression_field(options_.compression);
-  index.compressed_size = compressed.size();
+  index.chunk_length = chunk_head_.size() + records.size();
+  index.compression = field;
+  index.compressed_size = records.size();
   index.uncompressed_size = chunk_records_.size();
+  chunk_tail_.clear();
+  Encoder t(chunk_tail_);
   for (const auto& [channel, entries] : chunk_message_index_) {
-    index.message_index_offsets[channel] = offset_ + out.size();
-    const size_t mi = e.begin_record(Opcode::MessageIndex);
-    e.u16(channel);
-    e.u32(static_cast<uint32_t>(entries.size() * 16));
-    for (const auto& [t, off] : entries) {
-      e.u64(t);
-      e.u64(off);
+    index.message_index_offsets[channel] = offset_ + index.chunk_length + chunk_tail_.size();
+    const size_t mi = t.begin_record(Opcode::MessageIndex);
+    t.u16(channel);
+    t.u32(static_cast<uint32_t>(entries.size() * 16));
+    for (const auto& [time, off] : entries) {
+      t.u64(time);
+      t.u64(off);
     }
-    e.end_record(mi);
+    t.end_record(mi);
   }
-  index.message_index_length = out.size() - index.chunk_length;
-  write(out);
+  index.message_index_length = chunk_tail_.size();
+  write(chunk_head_);
+  write(records);
+  write(chunk_tail_);
   chunk_indexes_.push_back(std::move(index));
   ++stats_.chunk_count;
   chunk_records_.clear();

@@ -27,6 +27,10 @@ class CompressionError : public std::runtime_error {
 
 /// `level` is zstd's (1 fast .. 19 small); lz4 uses its default frame settings.
 [[nodiscard]] std::vector<uint8_t> compress(Compression c, std::span<const uint8_t> data, int zstd_level);
+/// The same into `buffer`, which keeps its size between calls (no reallocation or zeroing of a
+/// buffer that is already large enough); returns how many of its bytes hold the result.
+/// Compression::None copies nothing: the caller writes `data` itself.
+size_t compress_into(Compression c, std::span<const uint8_t> data, int zstd_level, std::vector<uint8_t>& buffer);
 /// Decompresses exactly `uncompressed_size_bytes`; throws CompressionError when the data is not a
 /// valid frame of that algorithm or does not decompress to that size.
 [[nodiscard]] std::vector<uint8_t> decompress(Compression c, std::span<const uint8_t> data,

@@ -57,7 +57,7 @@ class Writer {
   [[nodiscard]] const std::vector<Channel>& channels() const { return channels_; }
 
  private:
-  void write(const std::vector<uint8_t>& bytes);  // to the file, counted in the data CRC
+  void write(std::span<const uint8_t> bytes);  // to the file, counted in the data CRC
   FileDescriptor file_;
   WriterOptions options_;
   bool closed_ = false;
@@ -69,8 +69,10 @@ class Writer {
   std::vector<MetadataIndex> metadata_indexes_;
   Statistics stats_;
   uint64_t message_bytes_ = 0;
-  // The open chunk.
+  // The open chunk, and the buffers that writing it reuses.
   std::vector<uint8_t> chunk_records_;
+  std::vector<uint8_t> compressed_;
+  std::vector<uint8_t> chunk_head_, chunk_tail_;
   std::map<uint16_t, std::vector<std::pair<uint64_t, uint64_t>>> chunk_message_index_;  // channel: (log time, offset)
   uint64_t chunk_start_ns_ = 0;
   uint64_t chunk_end_ns_ = 0;
