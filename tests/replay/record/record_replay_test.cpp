@@ -19,6 +19,8 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <csignal>
 #include <fstream>
 #include <iostream>
@@ -50,6 +52,18 @@ Recorded read_all(const std::string& file) {
     r.headers[m.channel.topic].push_back(m.header);
   });
   return r;
+}
+
+/// User + system CPU seconds of a running process (/proc/PID/stat), for the report.
+double cpu_s(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+  std::string stat((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::istringstream fields(stat.substr(stat.rfind(')') + 2));
+  std::string f;
+  double ticks = 0;
+  for (int i = 3; fields >> f && i <= 15; ++i)
+    if (i == 14 || i == 15) ticks += std::stod(f);
+  return ticks / static_cast<double>(sysconf(_SC_CLK_TCK));
 }
 
 uint64_t count(const Recorded& r, const std::string& topic) {
@@ -85,6 +99,7 @@ TEST(RecordReplay, Condition1RecordedWholeAndAKilledRecorderRecovered) {
   ASSERT_FALSE(launch.running()) << "the robot did not finish the dataset";
   ASSERT_EQ(launch.wait(10s), 0) << launch.output();
   std::this_thread::sleep_for(1s);  // the last samples on the wire reach the recorder
+  std::cout << "recorder CPU: " << cpu_s(recorder.pid()) << " s (user + system) over the run\n";  // reported, not asserted
   ASSERT_EQ(recorder.stop(), 0) << recorder.output();
   EXPECT_EQ(victim.wait(10s), 128 + SIGKILL);
 
