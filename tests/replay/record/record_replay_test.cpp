@@ -1,0 +1,259 @@
+// The whole robot (bringup/sim.yaml on condition 1) recorded by conbe-record, as a user would:
+//   every channel's count is what was published: the replay's frames (its "done: N frames published"),
+//   one dopamine and one motivation per hand-camera frame; each stamped message's publish time is its
+//   frame stamp; the metadata holds the launch file, the components' parameters, host and version;
+//   a second recorder, SIGKILLed while the robot runs, is rewritten by `conbe-record --recover` into a
+//   complete file whose messages on each topic are a contiguous run of the first recorder's.
+// Then conbe-mcap-play plays that recording back (x4) to a third recorder: every message of every
+// reliable volatile topic comes back byte for byte, in order; on latched (transient-local, keep-last 1)
+// and best-effort topics what comes back is an ordered subset (their QoS may replace or lose samples).
+// Last, the robot recomputes the run: sim.yaml with conbe-mcap-play (--topics features/*, 1x) in place
+// of the replay, recorded again: every emotion and behavior equals the recorded one bit for bit (the
+// chain computes from its inputs' stamps only); joint targets, which also follow the simulated
+// servos' feedback, are compared and reported, not asserted.
+// The recordings stay in build/recordings for tests/js (Foxglove's reader). Nothing depends on timing.
+#include "conbe/mcap/reader.hpp"
+#include "conbe/record/frame_stamp.hpp"
+#include "conbe/testing/process.hpp"
+#include "conbe/testing/temp_dir.hpp"
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <csignal>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <filesystem>
+#include <map>
+#include <regex>
+#include <thread>
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+
+namespace {
+
+const std::string kSource = CONBE_SOURCE_DIR;
+const std::string kBuild = CONBE_BUILD_DIR;
+
+struct Recorded {
+  conbe::mcap::ScanResult scan;
+  std::map<std::string, std::vector<std::vector<uint8_t>>> data;  // topic -> messages in file order
+  std::map<std::string, std::vector<conbe::mcap::MessageHeader>> headers;
+};
+
+Recorded read_all(const std::string& file) {
+  Recorded r;
+  const auto reader = conbe::mcap::Reader::open(file);
+  r.scan = reader.scan([&](const conbe::mcap::MessageView& m) {
+    r.data[m.channel.topic].emplace_back(m.data.begin(), m.data.end());
+    r.headers[m.channel.topic].push_back(m.header);
+  });
+  return r;
+}
+
+/// User + system CPU seconds of a running process (/proc/PID/stat), for the report.
+double cpu_s(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+  std::string stat((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::istringstream fields(stat.substr(stat.rfind(')') + 2));
+  std::string f;
+  double ticks = 0;
+  for (int i = 3; fields >> f && i <= 15; ++i)
+    if (i == 14 || i == 15) ticks += std::stod(f);
+  return ticks / static_cast<double>(sysconf(_SC_CLK_TCK));
+}
+
+uint64_t count(const Recorded& r, const std::string& topic) {
+  const auto it = r.data.find(topic);
+  return it == r.data.end() ? 0 : it->second.size();
+}
+
+}  // namespace
+
+TEST(RecordReplay, Condition1RecordedWholeAndAKilledRecorderRecovered) {
+  const fs::path out = fs::path(kBuild) / "recordings";
+  fs::create_directories(out);
+  const std::string full = (out / "condition1.mcap").string(), killed = (out / "condition1_killed.mcap").string(),
+                    recovered = (out / "condition1_recovered.mcap").string();
+  for (const auto& f : {full, killed, recovered}) fs::remove(f);
+
+  conbe::testing::Process recorder({conbe::testing::bin("conbe-record"), "-o", full, "launch_file:=" + kSource + "/bringup/sim.yaml"});
+  conbe::testing::Process victim({conbe::testing::bin("conbe-record"), "-o", killed, "chunk_interval_s:=0.2", "--topics",
+                                  "features/*", "dopamine", "emotion"});
+  ASSERT_TRUE(recorder.wait_for_output("recording to", 60s)) << recorder.output();
+  ASSERT_TRUE(victim.wait_for_output("recording to", 60s)) << victim.output();
+
+  const conbe::testing::TempDir dir;
+  conbe::testing::Process launch({conbe::testing::bin("conbe-launch"), kSource + "/bringup/sim.yaml", "--run-dir",
+                                  dir.file("run"), "dataset:=" + kBuild + "/datasets/condition1"});
+  // The victim dies as a SIGKILL leaves it: mid-run, once some chunks are on disk.
+  const auto deadline = std::chrono::steady_clock::now() + 300s;
+  while (launch.running() && std::chrono::steady_clock::now() < deadline) {
+    if (victim.running() && fs::exists(killed) && fs::file_size(killed) > 40'000) victim.signal(SIGKILL);
+    std::this_thread::sleep_for(50ms);
+  }
+  if (victim.running()) victim.signal(SIGKILL);
+  ASSERT_FALSE(launch.running()) << "the robot did not finish the dataset";
+  ASSERT_EQ(launch.wait(10s), 0) << launch.output();
+  std::this_thread::sleep_for(1s);  // the last samples on the wire reach the recorder
+  std::cout << "recorder CPU: " << cpu_s(recorder.pid()) << " s (user + system) over the run\n";  // reported, not asserted
+  ASSERT_EQ(recorder.stop(), 0) << recorder.output();
+  EXPECT_EQ(victim.wait(10s), 128 + SIGKILL);
+
+  // What the replay says it published.
+  std::smatch done;
+  const std::string log = launch.output();
+  ASSERT_TRUE(std::regex_search(log, done, std::regex("done: ([0-9]+) frames published"))) << log;
+  const uint64_t frames = std::stoull(done[1]);
+
+  const Recorded r = read_all(full);
+  ASSERT_TRUE(r.scan.complete);
+  EXPECT_EQ(r.scan.header.profile, "ros2");
+  EXPECT_NE(recorder.output().find(" 0 dropped"), std::string::npos) << recorder.output();
+  const uint64_t hand = count(r, "/conbe/features/hand");
+  EXPECT_EQ(count(r, "/conbe/features/head") + hand, frames);
+  EXPECT_EQ(count(r, "/conbe/dopamine"), hand);
+  EXPECT_EQ(count(r, "/conbe/motivation"), hand);
+  for (const char* t : {"/conbe/emotion", "/conbe/behavior", "/conbe/joint_targets/arm", "/conbe/joint_targets/head",
+                        "/conbe/factors", "/diagnostics"})
+    EXPECT_GT(count(r, t), 0u) << t;
+  // The summary agrees with the messages.
+  const auto summary = conbe::mcap::Reader::open(full).read_summary();
+  ASSERT_TRUE(summary);
+  EXPECT_EQ(summary->statistics->message_count, r.scan.counted.message_count);
+  EXPECT_EQ(summary->statistics->channel_message_counts, r.scan.counted.channel_message_counts);
+  for (const auto& [id, ch] : summary->channels) {
+    EXPECT_EQ(ch.message_encoding, "cdr");
+    EXPECT_EQ(summary->schemas.at(ch.schema_id).encoding, "ros2msg");
+    EXPECT_NE(ch.metadata.at("offered_qos_profiles").find("reliability:"), std::string::npos);
+  }
+  // Publish time: the frame stamp (dataset time), log time: when it came in (wall clock).
+  const auto& d = r.headers.at("/conbe/dopamine");
+  for (size_t i = 0; i < d.size(); ++i) {
+    EXPECT_EQ(d[i].publish_time_ns, conbe::record::leading_stamp_ns(r.data.at("/conbe/dopamine")[i]).value()) << i;
+    EXPECT_NE(d[i].publish_time_ns, d[i].log_time_ns) << i;
+    if (i > 0) {
+      EXPECT_GE(d[i].log_time_ns, d[i - 1].log_time_ns) << i;
+    }
+  }
+  // Metadata: what ran, where, which build.
+  std::map<std::string, conbe::mcap::Metadata> md;
+  for (const auto& m : r.scan.metadata) md[m.name] = m;
+  ASSERT_EQ(md.count("conbe") + md.count("launch") + md.count("parameters"), 3u);
+  EXPECT_FALSE(md["conbe"].metadata.at("host").empty());
+  EXPECT_NE(md["conbe"].metadata.at("version").find("commit"), std::string::npos);
+  EXPECT_NE(md["launch"].metadata.at("text").find("conbe-replay"), std::string::npos);
+  EXPECT_NE(md["parameters"].metadata.at("motion").find("config/motion.yaml"), std::string::npos);
+
+  // The SIGKILLed recording: no summary, not even a footer; --recover makes it whole.
+  EXPECT_THROW((void)conbe::mcap::Reader::open(killed).read_summary(), conbe::mcap::McapError);
+  conbe::testing::Process recover({conbe::testing::bin("conbe-record"), "--recover", killed, "-o", recovered});
+  ASSERT_EQ(recover.wait(60s), 0) << recover.output();
+  EXPECT_NE(recover.output().find("recovered "), std::string::npos) << recover.output();
+  const Recorded k = read_all(recovered);
+  ASSERT_TRUE(k.scan.complete);
+  ASSERT_GT(k.scan.counted.message_count, 0u);
+  ASSERT_TRUE(conbe::mcap::Reader::open(recovered).read_summary());
+  for (const auto& [topic, messages] : k.data) {
+    // A contiguous run of what the full recorder got on that topic (both subscribed before the first frame).
+    const auto& all = r.data.at(topic);
+    const auto start = std::find(all.begin(), all.end(), messages.front());
+    ASSERT_NE(start, all.end()) << topic;
+    ASSERT_LE(static_cast<size_t>(all.end() - start), all.size());
+    ASSERT_LE(messages.size(), static_cast<size_t>(all.end() - start)) << topic;
+    for (size_t i = 0; i < messages.size(); ++i) ASSERT_EQ(messages[i], *(start + static_cast<long>(i))) << topic << " " << i;
+  }
+  EXPECT_LT(k.scan.counted.message_count, r.scan.counted.message_count);
+}
+
+TEST(RecordReplay, PlayingTheRecordingBackGivesItsMessagesAgain) {
+  const fs::path out = fs::path(kBuild) / "recordings";
+  const std::string full = (out / "condition1.mcap").string(), replayed = (out / "condition1_played.mcap").string();
+  ASSERT_TRUE(fs::exists(full)) << "the test above writes it";
+  fs::remove(replayed);
+  conbe::testing::Process recorder({conbe::testing::bin("conbe-record"), "-o", replayed});
+  ASSERT_TRUE(recorder.wait_for_output("recording to", 60s)) << recorder.output();
+  conbe::testing::Process play({conbe::testing::bin("conbe-mcap-play"), full, "speed:=4"});
+  ASSERT_EQ(play.wait(300s), 0) << play.output();
+  EXPECT_NE(play.output().find("played "), std::string::npos) << play.output();
+  std::this_thread::sleep_for(1s);  // the last samples on the wire reach the recorder
+  ASSERT_EQ(recorder.stop(), 0) << recorder.output();
+
+  const Recorded original = read_all(full), again = read_all(replayed);
+  const auto summary = conbe::mcap::Reader::open(full).read_summary();
+  size_t exact = 0;
+  for (const auto& [id, ch] : summary->channels) {
+    const auto& before = original.data.at(ch.topic);
+    const auto it = again.data.find(ch.topic);
+    ASSERT_NE(it, again.data.end()) << ch.topic << " was not played";
+    const auto& after = it->second;
+    const std::string& qos = ch.metadata.at("offered_qos_profiles");
+    if (qos.find("reliability: reliable") != std::string::npos && qos.find("durability: volatile") != std::string::npos) {
+      EXPECT_EQ(after, before) << ch.topic << ": " << after.size() << " of " << before.size() << " messages";
+      ++exact;
+    } else {
+      size_t j = 0;  // an ordered subsequence
+      for (size_t i = 0; i < before.size() && j < after.size(); ++i)
+        if (before[i] == after[j]) ++j;
+      EXPECT_EQ(j, after.size()) << ch.topic << ": a played message is not in the recording, or out of order";
+      EXPECT_GT(after.size(), 0u) << ch.topic;
+    }
+  }
+  EXPECT_GE(exact, 6u);  // features, dopamine, motivation, factors, ... are reliable and volatile
+}
+
+namespace {
+
+/// bringup/sim.yaml with conbe-mcap-play of `recording`'s camera inputs in place of the replay, with
+/// every path absolute (the file is written elsewhere).
+std::string launch_with_recorded_inputs(const std::string& recording) {
+  std::ifstream in(kSource + "/bringup/sim.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  const std::string bringup = kSource + "/bringup";
+  for (size_t at; (at = yaml.find("${config_dir}")) != std::string::npos;) yaml.replace(at, 13, bringup);
+  for (size_t at = 0; (at = yaml.find("params: config/", at)) != std::string::npos; at += 8) yaml.replace(at, 8, "params: " + bringup + "/");
+  const size_t replay = yaml.find("  - name: replay");
+  EXPECT_NE(replay, std::string::npos);
+  yaml = yaml.substr(0, replay) + "  - name: replay\n    executable: conbe-mcap-play\n    args: [\"" + recording +
+         "\", --topics, \"/conbe/features/*\", \"settle_s:=3\"]\n    on_exit: shutdown\n";
+  return yaml;
+}
+
+}  // namespace
+
+TEST(RecordReplay, TheRobotRecomputesTheRecordedEmotionsAndBehaviorsBitForBit) {
+  const fs::path out = fs::path(kBuild) / "recordings";
+  const std::string full = (out / "condition1.mcap").string(), recomputed = (out / "condition1_recomputed.mcap").string();
+  ASSERT_TRUE(fs::exists(full)) << "the first test writes it";
+  fs::remove(recomputed);
+  const conbe::testing::TempDir dir;
+  const std::string launch_file = dir.file("recorded_inputs.yaml");
+  std::ofstream(launch_file) << launch_with_recorded_inputs(full);
+
+  conbe::testing::Process recorder({conbe::testing::bin("conbe-record"), "-o", recomputed, "--topics", "emotion", "behavior",
+                                    "joint_targets/*", "features/*"});
+  ASSERT_TRUE(recorder.wait_for_output("recording to", 60s)) << recorder.output();
+  conbe::testing::Process launch({conbe::testing::bin("conbe-launch"), launch_file, "--run-dir", dir.file("run")});
+  ASSERT_EQ(launch.wait(300s), 0) << launch.output();
+  std::this_thread::sleep_for(1s);  // the last samples on the wire reach the recorder
+  ASSERT_EQ(recorder.stop(), 0) << recorder.output();
+
+  const Recorded original = read_all(full), again = read_all(recomputed);
+  for (const char* topic : {"/conbe/features/hand", "/conbe/features/head", "/conbe/emotion", "/conbe/behavior"}) {
+    ASSERT_EQ(again.data.count(topic), 1u) << topic;
+    EXPECT_EQ(again.data.at(topic).size(), original.data.at(topic).size()) << topic;
+    EXPECT_TRUE(again.data.at(topic) == original.data.at(topic)) << topic << " differs from the recording";
+  }
+  for (const char* topic : {"/conbe/joint_targets/arm", "/conbe/joint_targets/head"}) {
+    const auto& a = original.data.at(topic);
+    const auto& b = again.data.count(topic) ? again.data.at(topic) : std::vector<std::vector<uint8_t>>{};
+    size_t same = 0;
+    for (size_t i = 0; i < std::min(a.size(), b.size()); ++i) same += a[i] == b[i];
+    std::cout << topic << ": " << b.size() << " recomputed, " << a.size() << " recorded, " << same << " equal at the same index\n";
+  }
+}
