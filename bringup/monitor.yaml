@@ -1,8 +1,14 @@
 # A monitoring host: read-only views of a robot elsewhere on the DDS domain.
 #   conbe-launch bringup/monitor.yaml [--dds discovery.yaml]
-description: the live state of the robot (conbe-monitor robot); more views join as they exist
+# The bridge here serves ws://THIS_HOST:8765 (Foxglove) and http://THIS_HOST:8765/ (dashboard), so
+# the robot's own CPU and network carry one DDS reader per topic, not every browser.
+description: the live state of the robot (conbe-monitor robot) and conbe-bridge (Foxglove, dashboard) on port 8765
 components:
   - name: robot_view
     executable: conbe-monitor
     args: [robot]
+    restart: on-failure
+  - name: bridge
+    executable: conbe-bridge
+    params: config/bridge.yaml
     restart: on-failure

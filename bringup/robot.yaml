@@ -52,3 +52,7 @@ components:
     overrides: ["camera:=hand", "device:=1"]
     restart: on-failure
     backoff_s: 1.0
+  - name: bridge
+    executable: conbe-bridge      # ws://ROBOT:8765 (Foxglove), http://ROBOT:8765/ (dashboard); read-only
+    params: config/bridge.yaml
+    restart: on-failure

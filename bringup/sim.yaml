@@ -5,7 +5,7 @@
 # Every component but replay restarts on failure (up to 5 times): a crash of one does not stop the robot. A
 # SIGKILLed hw_dynamixel leaves the servos' torque on until it is back (nothing in software can do
 # otherwise); see docs/architecture.md for what each restart means.
-description: replay (both cameras) -> dopamine -> motivation -> cognition -> emotion -> behavior -> motion -> hw_dynamixel on conbe-dxl-sim; eyes headless
+description: replay (both cameras) -> dopamine -> motivation -> cognition -> emotion -> behavior -> motion -> hw_dynamixel on conbe-dxl-sim; eyes headless; conbe-bridge on port 8765
 ready: notify
 stop_timeout_s: 8
 components:
@@ -51,6 +51,11 @@ components:
     executable: conbe-dopamine
     restart: on-failure          # a crashed or SIGKILLed component comes back (backoff 0.5 s, doubled)
     params: config/dopamine.yaml
+  - name: bridge
+    executable: conbe-bridge      # ws://HOST:8765 (Foxglove), http://HOST:8765/ (dashboard); bridge.bind_port:=0 for any free port
+    restart: on-failure
+    params: config/bridge.yaml
+    overrides: ["port_file:=${run_dir}/bridge_port"]
   - name: replay
     executable: conbe-replay
     # No restart: a restarted replay would start the stream's time at 0 again, and motion ignores

@@ -14,3 +14,14 @@ function(conbe_add_js_test name script)
 endfunction()
 
 conbe_add_js_test(Ros2MsgSchemas.EqualRos2sDefinitionsAndParseWithFoxglove ros2msg_schemas.test.js)
+
+# conbe-bridge with the sim robot (bringup/sim.yaml), on a DDS domain of the test's own.
+if(TARGET conbe-bridge)
+  function(conbe_add_js_robot_test name script)
+    add_test(NAME ${name} COMMAND $<TARGET_FILE:with_test_domain> ${NODE} ${CMAKE_CURRENT_SOURCE_DIR}/${script}
+             ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+    set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED js_tools LABELS "integration;replay" TIMEOUT 400
+                         ENVIRONMENT NODE_PATH=${CMAKE_BINARY_DIR}/js/node_modules)
+  endfunction()
+  conbe_add_js_robot_test(BridgeJs.FoxgloveClientDecodesWhatMonitorEchoes bridge_client.test.js)
+endif()

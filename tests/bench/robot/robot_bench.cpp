@@ -131,7 +131,7 @@ int main(int argc, char** argv) {
 
   // 1. Real time.
   const int64_t launch_ns = wall_ns();
-  Process live({bin("conbe-launch"), launch_file, "--run-dir", dir.file("live"), "dataset:=" + dataset,
+  Process live({bin("conbe-launch"), launch_file, "--run-dir", dir.file("live"), "dataset:=" + dataset, "bridge.bind_port:=0",
                 "hw_dynamixel.latency_log:=" + dir.file("latency.csv")});
   // Measure over the middle of the run: from 5 s after launch for 10 s.
   std::this_thread::sleep_for(5s);
@@ -153,7 +153,7 @@ int main(int argc, char** argv) {
 
   // 2. Lockstep, as fast as the chain goes.
   const auto lock_start = std::chrono::steady_clock::now();
-  Process lockstep({bin("conbe-launch"), launch_file, "--run-dir", dir.file("lockstep"), "dataset:=" + dataset,
+  Process lockstep({bin("conbe-launch"), launch_file, "--run-dir", dir.file("lockstep"), "dataset:=" + dataset, "bridge.bind_port:=0",
                     "replay.mode:=lockstep", "replay.terminal_topics:=[behavior]",
                     "hw_dynamixel.latency_log:=" + dir.file("lockstep.csv")});
   const auto lock_code = lockstep.wait(300s);

@@ -7,7 +7,7 @@ if(TARGET conbe_motion_params)
     LABELS replay)
   # Building the test builds every process of sim.yaml and the datasets it runs on.
   conbe_test_needs(robot_replay_tests conbe-launch conbe-dxl-sim conbe-hw-dynamixel conbe-eyes conbe-motion
-                   conbe-behavior conbe-emotion conbe-cognition conbe-motivation conbe-dopamine conbe-replay
+                   conbe-behavior conbe-emotion conbe-cognition conbe-motivation conbe-dopamine conbe-replay conbe-bridge
                    conbe-dataset datasets)
 endif()
 
@@ -18,6 +18,6 @@ if(TARGET conbe_motion_params)
     LIBS conbe_test_support nlohmann_json::nlohmann_json
     LABELS replay)
   conbe_test_needs(robot_fault_tests conbe-launch conbe-dxl-sim conbe-hw-dynamixel conbe-eyes conbe-motion
-                   conbe-behavior conbe-emotion conbe-cognition conbe-motivation conbe-dopamine conbe-replay
+                   conbe-behavior conbe-emotion conbe-cognition conbe-motivation conbe-dopamine conbe-replay conbe-bridge
                    datasets)
 endif()

@@ -97,7 +97,7 @@ void expect_restarted_component_rejoins(const std::string& component) {
   const fs::path run_dir = dir.file("run");
   const fs::path csv = dir.file("latency.csv");
   conbe::testing::Process launch({conbe::testing::bin("conbe-launch"), kSource + "/bringup/sim.yaml", "--run-dir",
-                                  run_dir.string(), "dataset:=" + kBuild + "/datasets/condition1", "replay.loop:=true",
+                                  run_dir.string(), "dataset:=" + kBuild + "/datasets/condition1", "replay.loop:=true", "bridge.bind_port:=0",
                                   "hw_dynamixel.latency_log:=" + csv.string()});
   ASSERT_TRUE(launch.wait_for_output("in realtime", 180s)) << launch.output();
   // Frames reach the bus.
@@ -150,7 +150,7 @@ TEST(RobotFaults, SigkillOfTheLauncherLeavesEveryServoWithTorqueOff) {
   const fs::path run_dir = dir.file("run");
   const fs::path dump = run_dir / "dxl_registers.json";
   conbe::testing::Process launch({conbe::testing::bin("conbe-launch"), kSource + "/bringup/sim.yaml", "--run-dir",
-                                  run_dir.string(), "dataset:=" + kBuild + "/datasets/condition1",
+                                  run_dir.string(), "dataset:=" + kBuild + "/datasets/condition1", "bridge.bind_port:=0",
                                   "replay.loop:=true"});
   // Running: the replay plays and every servo holds torque.
   ASSERT_TRUE(launch.wait_for_output("replay | ", 180s) && launch.wait_for_output("in realtime", 120s))

@@ -69,7 +69,7 @@ RobotRun run_robot_on(const std::string& dataset) {
   const fs::path dump = run_dir / "dxl_registers.json";
   conbe::testing::Process launch({conbe::testing::bin("conbe-launch"), kSource + "/bringup/sim.yaml", "--run-dir",
                                   run_dir.string(),
-                                  "dataset:=" + dataset});
+                                  "dataset:=" + dataset, "bridge.bind_port:=0"});
   RobotRun run;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   while (launch.running() && std::chrono::steady_clock::now() < deadline) {

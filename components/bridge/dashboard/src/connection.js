@@ -1,0 +1,62 @@
+// A foxglove.websocket.v1 client for the browser (docs/spec.md of foxglove/ws-protocol): connects to
+// the bridge that served the page, subscribes to the wanted topics as they are advertised, decodes
+// each message's CDR with its advertised ros2msg schema, and reconnects by itself.
+import { parse } from "@foxglove/rosmsg";
+import { MessageReader } from "@foxglove/rosmsg2-serialization";
+
+export class Connection {
+  /// wants(topic, schemaName): whether to subscribe; onMessage(topic, message, logTimeNs); onState(text, ok)
+  constructor(url, { wants, onMessage, onTime, onState, onStatus }) {
+    Object.assign(this, { url, wants, onMessage, onTime, onState, onStatus });
+    this.retryMs = 500;
+    this.connect();
+  }
+
+  connect() {
+    this.channels = new Map();       // channel id -> { topic, reader }
+    this.subscriptions = new Map();  // subscription id -> channel id
+    this.nextSubscription = 1;
+    const ws = new WebSocket(this.url, ["foxglove.websocket.v1"]);
+    ws.binaryType = "arraybuffer";
+    this.ws = ws;
+    ws.onopen = () => { this.retryMs = 500; this.onState("connected", true); };
+    ws.onclose = () => {
+      this.onState(`disconnected, retrying in ${(this.retryMs / 1000).toFixed(1)} s`, false);
+      setTimeout(() => this.connect(), this.retryMs);
+      this.retryMs = Math.min(this.retryMs * 2, 5000);
+    };
+    ws.onmessage = (event) => (typeof event.data === "string" ? this.text(JSON.parse(event.data)) : this.binary(event.data));
+  }
+
+  text(msg) {
+    if (msg.op === "advertise") {
+      const subscribe = [];
+      for (const c of msg.channels) {
+        if (c.encoding !== "cdr" || c.schemaEncoding !== "ros2msg" || !this.wants(c.topic, c.schemaName)) continue;
+        this.channels.set(c.id, { topic: c.topic, schemaName: c.schemaName, reader: new MessageReader(parse(c.schema, { ros2: true })) });
+        const id = this.nextSubscription++;
+        this.subscriptions.set(id, c.id);
+        subscribe.push({ id, channelId: c.id });
+      }
+      if (subscribe.length) this.ws.send(JSON.stringify({ op: "subscribe", subscriptions: subscribe }));
+    } else if (msg.op === "unadvertise") {
+      for (const id of msg.channelIds) this.channels.delete(id);
+      for (const [sub, ch] of this.subscriptions) if (!this.channels.has(ch)) this.subscriptions.delete(sub);
+    } else if (msg.op === "status") {
+      this.onStatus(msg);
+    }
+  }
+
+  binary(buffer) {
+    const view = new DataView(buffer);
+    const op = view.getUint8(0);
+    if (op === 0x02) {
+      this.onTime(view.getBigUint64(1, true));
+    } else if (op === 0x01) {
+      const channel = this.channels.get(this.subscriptions.get(view.getUint32(1, true)));
+      if (!channel) return;  // unsubscribed meanwhile
+      const logTime = view.getBigUint64(5, true);
+      this.onMessage(channel.topic, channel.reader.readMessage(new Uint8Array(buffer, 13)), logTime, channel.schemaName);
+    }
+  }
+}

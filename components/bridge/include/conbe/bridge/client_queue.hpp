@@ -1,0 +1,55 @@
+#pragma once
+// What waits to be sent to one WebSocket client. Data (message frames) is bounded in count and
+// bytes: when a slow or stalled client's queue is full, the oldest frame goes and is counted, so a
+// client never holds back DDS, the other clients, or the bridge's memory. Control messages (server
+// info, advertise, status, parameter values) are never dropped; they are few, but a client that sends
+// requests and never reads the answers could pile them up, so their bound is a limit: past it the
+// bridge closes that connection. Of the time messages only the newest is kept.
+
+#include <cstddef>
+#include <cstdint>
+#include <deque>
+#include <optional>
+#include <string>
+
+namespace conbe::bridge {
+
+struct Outgoing {
+  bool binary = false;  // binary frame (message data, time) or text (JSON)
+  std::string data;
+};
+
+struct QueueLimits {
+  size_t data_messages = 256;
+  size_t data_bytes = 8u << 20;
+  size_t control_messages = 1024;
+};
+
+class ClientQueue {
+ public:
+  explicit ClientQueue(QueueLimits limits) : limits_(limits) {}
+
+  /// Returns false when the control queue is over its limit (the caller closes the connection).
+  bool push_control(std::string json);
+  /// A binary data frame; drops the oldest data frames while the queue is over either bound.
+  void push_data(std::string frame);
+  /// A binary time frame; replaces one not sent yet.
+  void push_time(std::string frame);
+  /// Control first, then time, then data oldest first.
+  [[nodiscard]] std::optional<Outgoing> pop();
+
+  [[nodiscard]] uint64_t dropped() const { return dropped_; }
+  [[nodiscard]] size_t data_messages() const { return data_.size(); }
+  [[nodiscard]] size_t data_bytes() const { return data_bytes_; }
+  [[nodiscard]] bool empty() const { return control_.empty() && !time_ && data_.empty(); }
+
+ private:
+  QueueLimits limits_;
+  std::deque<std::string> control_;
+  std::optional<std::string> time_;
+  std::deque<std::string> data_;
+  size_t data_bytes_ = 0;
+  uint64_t dropped_ = 0;
+};
+
+}  // namespace conbe::bridge

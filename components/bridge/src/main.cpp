@@ -1,0 +1,203 @@
+// conbe-bridge: the live view from any host. A Foxglove WebSocket server (foxglove.websocket.v1)
+// that advertises every topic of the DDS graph with its ros2msg schema, forwards the raw CDR of the
+// ones a client subscribes to, sends time from the frames' stamps, and serves the dashboard over
+// HTTP on the same port. Read-only unless started with client_publish:=true.
+//   conbe-bridge [bind_address:=0.0.0.0] [bind_port:=8765] [client_publish:=true] [--dds FILE]
+// (not `port`: conbe-launch hands a bare `port:=/dev/ttyUSB0` to every component with that key)
+// Then open Foxglove and connect to ws://HOST:8765, or open http://HOST:8765/ in a browser.
+#include "conbe/bridge/bridge.hpp"
+#include "conbe/runtime/node.hpp"
+#include "conbe/runtime/schema_registry.hpp"
+#include "ws_server.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <set>
+#include <unistd.h>
+
+namespace {
+
+namespace br = conbe::bridge;
+namespace rt = conbe::rt;
+
+std::optional<br::SchemaText> lookup(const std::string& name) {
+  const rt::Schema* s = rt::find_schema(name);
+  if (!s) return std::nullopt;
+  return br::SchemaText{s->ros_name, s->dds_name, s->text};
+}
+
+/// Every topic with a publisher other than the bridge, with the weakest QoS of its publishers (the
+/// reader must match all of them: best effort beats reliable, volatile beats latched).
+std::vector<br::PublishedTopic> published_topics(const std::vector<rt::EndpointInfo>& endpoints, const std::string& self) {
+  std::map<std::pair<std::string, std::string>, br::PublishedTopic> topics;
+  for (const auto& e : endpoints) {
+    if (!e.is_publisher || e.participant == self) continue;
+    auto [it, fresh] = topics.try_emplace({e.topic, e.type_name}, br::PublishedTopic{e.topic, e.type_name, true, true});
+    it->second.reliable = it->second.reliable && e.reliable;
+    it->second.transient_local = it->second.transient_local && e.transient_local;
+  }
+  std::vector<br::PublishedTopic> out;
+  for (auto& [key, t] : topics) out.push_back(std::move(t));
+  return out;
+}
+
+rt::Qos reader_qos(const br::Channel& c) {
+  if (!c.reliable) return rt::Qos::Sensor;
+  return c.transient_local ? rt::Qos::State : rt::Qos::Pipeline;
+}
+
+/// The dashboard's files: beside the executable, in ../share/conbe/dashboard (build and install trees).
+std::string default_dashboard_dir() {
+  std::error_code ec;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) return "";
+  return (exe.parent_path().parent_path() / "share" / "conbe" / "dashboard").string();
+}
+
+/// Images are big: their DDS readers are made only once a client wants them; every other topic is
+/// read as soon as it appears (for the frame time, the latched values and the parameters).
+/// "/<node>/<name>" and the value of every declared parameter (sections are not shown).
+std::vector<br::ParameterValue> declared_parameters(const std::string& node, const rt::Parameters& p) {
+  std::vector<br::ParameterValue> out;
+  for (const auto& spec : p.specs()) {
+    nlohmann::json v;
+    switch (spec.type) {
+      case rt::ParamType::Bool: v = p.get_bool(spec.name); break;
+      case rt::ParamType::Int: v = p.get_int(spec.name); break;
+      case rt::ParamType::Double: v = p.get_double(spec.name); break;
+      case rt::ParamType::String: v = p.get_string(spec.name); break;
+      case rt::ParamType::DoubleList: v = p.get_doubles(spec.name); break;
+      case rt::ParamType::StringList: v = p.get_strings(spec.name); break;
+      case rt::ParamType::Section: continue;
+    }
+    out.push_back({"/" + node + "/" + spec.name, v});
+  }
+  return out;
+}
+
+bool read_on_demand(const br::Channel& c) { return c.schema_name == "sensor_msgs/msg/Image"; }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  rt::Parameters params;
+  params.text("bind_address", std::string("0.0.0.0"), "IP address to listen on (0.0.0.0: every interface; 127.0.0.1: this host only)")
+      .integer("bind_port", 8765, 0, 65535, "", "TCP port of the WebSocket server and the dashboard (0: any free port, see port_file)")
+      .text("port_file", std::string(""), "write the port listened on into this file (empty: none); for tests on port 0")
+      .flag("client_publish", false, "let clients publish on DDS (off: the robot takes no commands from a browser)")
+      .integer("queue_messages", 256, 1, 1e6, "", "messages queued per client before its oldest are dropped")
+      .integer("queue_bytes", 8 << 20, 1024, 1e9, "B", "bytes queued per client before its oldest messages are dropped")
+      .integer("socket_buffer_bytes", 1 << 20, 1024, 1e9, "B", "bytes handed to a client's socket before the rest waits in its queue")
+      .integer("max_clients", 32, 1, 1000, "", "connections at once; more are refused (HTTP 503)")
+      .integer("max_message_bytes", 1 << 20, 1024, 1e9, "B", "the biggest message a client may send (bigger closes it, 1009)")
+      .text("dashboard_dir", std::string(""), "folder of the dashboard's files (empty: share/conbe/dashboard beside bin/)")
+      .number("graph_period_s", 0.5, 0.05, 10.0, "s", "how often the DDS graph is read for new and gone topics");
+  auto options = rt::NodeOptions::described("Foxglove WebSocket bridge and dashboard server (read-only by default)");
+  options.heartbeat = false;  // the heartbeat decodes /diagnostics, which the bridge forwards as bytes
+  options.observer = true;    // every topic of the domain, also through a discovery server
+  return rt::run_component("bridge", params, argc, argv, [](rt::Node& node) {
+    const auto& p = node.params();
+    br::BridgeOptions bo;
+    bo.name = "conbe-bridge";
+    bo.session_id = std::to_string(std::chrono::system_clock::now().time_since_epoch().count()) + "-" + std::to_string(getpid());
+    bo.client_publish = p.get_bool("client_publish");
+    bo.queue.data_messages = static_cast<size_t>(p.get_int("queue_messages"));
+    bo.queue.data_bytes = static_cast<size_t>(p.get_int("queue_bytes"));
+    auto bridge = std::make_shared<br::Bridge>(bo, &lookup);
+
+    br::ServerOptions so;
+    so.address = p.get_string("bind_address");
+    so.port = static_cast<uint16_t>(p.get_int("bind_port"));
+    so.dashboard_dir = p.get_string("dashboard_dir").empty() ? default_dashboard_dir() : p.resolve_path(p.get_string("dashboard_dir"));
+    so.max_clients = static_cast<size_t>(p.get_int("max_clients"));
+    so.max_message_bytes = static_cast<size_t>(p.get_int("max_message_bytes"));
+    so.socket_buffer_bytes = static_cast<size_t>(p.get_int("socket_buffer_bytes"));
+    if (!std::filesystem::exists(std::filesystem::path(so.dashboard_dir) / "index.html"))
+      node.log().warn("no dashboard in ", so.dashboard_dir, " (build it: cmake --build build --target dashboard); WebSocket only");
+
+    // Client publishing: one raw writer per topic and type, made on first use (socket thread).
+    struct Writers {
+      std::mutex mutex;
+      std::map<std::pair<std::string, std::string>, rt::RawPublisher> by_topic;
+    };
+    auto writers = std::make_shared<Writers>();
+    auto alive = std::make_shared<std::atomic<bool>>(true);
+    node.on_stop([alive] { *alive = false; });  // no DDS writes from the socket thread once stopping
+    auto publish = [&node, writers, alive](const br::ClientPublish& m) {
+      std::lock_guard lock(writers->mutex);
+      if (!*alive) return;
+      auto key = std::make_pair(m.dds_topic, m.dds_type);
+      auto it = writers->by_topic.find(key);
+      if (it == writers->by_topic.end())
+        it = writers->by_topic.emplace(key, node.raw_publisher(m.dds_topic, m.dds_type, rt::Qos::Pipeline)).first;
+      it->second.publish(rt::RawMessage{m.cdr});
+    };
+    br::ServerHooks hooks;
+    hooks.connect = [bridge] { return bridge->connect(); };
+    hooks.disconnect = [bridge](br::ClientId c) { bridge->disconnect(c); };
+    hooks.message = [bridge](br::ClientId c, bool text, const std::string& payload) {
+      return text ? bridge->on_text(c, payload) : bridge->on_binary(c, payload);
+    };
+    hooks.next = [bridge](br::ClientId c) { return bridge->next(c); };
+    hooks.every_second = [bridge] { bridge->report_drops(); };
+    hooks.publish = publish;
+    auto server = std::make_shared<br::WsServer>(so, std::move(hooks));
+    if (const auto& file = p.get_string("port_file"); !file.empty()) {
+      const std::string tmp = file + ".tmp";
+      std::ofstream(tmp) << server->port() << "\n";
+      std::filesystem::rename(tmp, file);  // whole or absent for a reader
+    }
+    node.log().info("serving foxglove.websocket.v1 and the dashboard on ", so.address, ":", server->port(),
+                    bo.client_publish ? " (client publishing ALLOWED)" : " (read-only)");
+
+    // The DDS readers, made on the spin thread as the graph shows topics (and, for images, as
+    // clients want them). A reader stays for the process's life; a gone channel's samples are
+    // ignored by the Bridge until it comes back.
+    auto readers = std::make_shared<std::set<uint32_t>>();
+    auto pending = std::make_shared<std::map<uint32_t, br::Channel>>();  // on demand, not read yet
+    auto read = [&node, bridge, server, readers](const br::Channel& c) {
+      if (!readers->insert(c.id).second) return;
+      const uint32_t id = c.id;
+      node.subscribe_raw(c.dds_topic, c.dds_type, reader_qos(c), [bridge, server, id](const rt::RawMessage& m) {
+        bridge->on_sample(id, m.cdr);
+        server->wake();
+      });
+    };
+    auto poll = [&node, bridge, server, read, pending] {
+      const auto update = bridge->on_graph(published_topics(node.endpoints(), node.name()));
+      for (const auto& t : update.without_schema)
+        node.log().warn("not advertised: ", t.dds_topic, " has type ", t.dds_type, ", which the schema registry does not know");
+      for (const auto& c : update.added) {
+        if (read_on_demand(c)) (*pending)[c.id] = c;
+        else read(c);
+      }
+      for (uint32_t id : bridge->subscribed_channels()) {
+        if (const auto it = pending->find(id); it != pending->end()) {
+          read(it->second);
+          pending->erase(it);
+        }
+      }
+      server->wake();
+    };
+    poll();
+    node.every(std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(p.get_double("graph_period_s"))), poll);
+    // Images a client asked for get their reader sooner than the next graph poll.
+    node.every(std::chrono::milliseconds(50), [bridge, read, pending] {
+      if (pending->empty()) return;
+      for (uint32_t id : bridge->subscribed_channels()) {
+        if (const auto it = pending->find(id); it != pending->end()) {
+          read(it->second);
+          pending->erase(it);
+        }
+      }
+    });
+    // The bridge's own declared parameters (getParameters); the other components' are not on the
+    // graph yet (see docs/bridge.md).
+    bridge->set_parameters(node.name(), declared_parameters(node.name(), p));
+  }, options);
+}

@@ -1,0 +1,76 @@
+// conbe-bridge through Foxglove's own client (npm @foxglove/ws-protocol) and decoder
+// (@foxglove/rosmsg2-serialization): a bridge of its own (as on a monitoring host) and the sim robot
+// (bringup/sim.yaml, whose own bridge takes a free port) replaying condition 1; the client lists the
+// channels, subscribes to EmotionState, JointState and
+// Features, decodes them with the advertised ros2msg schemas, and each decoded message equals what
+// `conbe-monitor echo --json` printed for the same frame (same seq; JointState: same stamp). When the
+// robot stops, its channels are unadvertised.
+// Run by ctest: with_test_domain node bridge_client.test.js BIN_DIR SOURCE_DIR BUILD_DIR
+"use strict";
+const assert = require("node:assert/strict");
+const r = require("./robot_run.js");
+
+const kTopics = {
+  "/conbe/emotion": { echo: "emotion", schema: "conbe_msgs/msg/EmotionState", key: (m) => `${m.frame.seq}` },
+  "/conbe/features/hand": { echo: "features/hand", schema: "conbe_msgs/msg/Features", key: (m) => `${m.frame.seq}` },
+  "/conbe/joint_states": { echo: "joint_states", schema: "sensor_msgs/msg/JointState", key: (m) => `${m.header.stamp.sec}.${m.header.stamp.nanosec}` },
+};
+
+async function main() {
+  const dir = r.tmpDir("bridge-client");
+  const echoes = Object.fromEntries(Object.entries(kTopics).map(([topic, t]) => [topic, r.echo(dir, t.echo)]));
+  const own = await r.startBridge(dir);
+  const client = r.connect(own.port);
+  const robot = await r.startRobot(dir);
+  const info = await client.opened;
+  assert.ok(info.capabilities.includes("time"), "serverInfo declares time");
+  assert.ok(!info.capabilities.includes("clientPublish"), "read-only by default");
+
+  const received = Object.fromEntries(Object.keys(kTopics).map((t) => [t, new Map()]));
+  const trailing = [];
+  let times = [];
+  client.on("time", (t) => times.push(t.timestamp));
+  for (const [topic, t] of Object.entries(kTopics)) {
+    const { channel } = await r.subscribeDecoded(client, topic, (m, _logTime, { unread, padding }) => {
+      received[topic].set(t.key(r.plain(m)), r.plain(m));
+      // Fast DDS 2.9 pads the payload to a multiple of 4 without declaring it in the options (features
+      // end in a boolean: 3 bytes); anything more would be schema and payload disagreeing.
+      if (unread !== padding && !(unread < 4 && padding === 0)) trailing.push(`${topic}: ${unread} bytes unread, ${padding} of padding`);
+    });
+    assert.equal(channel.schemaName, t.schema, topic);
+  }
+  // Every topic of the graph is advertised, /diagnostics included, each with its schema.
+  const topics = new Set([...client.channels.values()].map((c) => c.topic));
+  for (const t of ["/conbe/dopamine", "/conbe/motivation", "/conbe/behavior", "/conbe/joint_targets/arm", "/conbe/servo_states", "/diagnostics"])
+    assert.ok(topics.has(t), `${t} advertised (have ${[...topics].join(", ")})`);
+  for (const c of client.channels.values()) assert.ok(c.schema.length > 0 && c.schemaEncoding === "ros2msg", c.topic);
+
+  const code = await robot.launch.exited;  // the dataset's end ends the run
+  assert.equal(code, 0, `conbe-launch exited ${code} (log: ${robot.launch.log})`);
+  // The robot is gone: its channels are unadvertised.
+  await r.waitFor("channels unadvertised", () => ![...client.channels.values()].some((c) => c.topic === "/conbe/emotion"), 30000);
+
+  for (const [topic, t] of Object.entries(kTopics)) {
+    const theirs = await echoes[topic].lines();
+    let common = 0;
+    for (const m of theirs) {
+      const ours = received[topic].get(t.key(m));
+      if (!ours) continue;
+      assert.deepEqual(ours, m, `${topic} ${t.key(m)}: the bridge's decoded message differs from conbe-monitor's`);
+      ++common;
+    }
+    console.log(`${topic}: ${received[topic].size} via the bridge, ${theirs.length} via conbe-monitor, ${common} compared equal`);
+    assert.ok(common >= 20, `${topic}: only ${common} messages in common`);
+  }
+  // The whole payload is the message: schema and payload agree to the byte.
+  assert.deepEqual(trailing.slice(0, 3), [], `${trailing.length} decoded messages left bytes unread`);
+  // Time came from the frames: the dataset's stamps (it starts at 1 s), increasing.
+  assert.ok(times.length > 10, `only ${times.length} time messages`);
+  const ns = times.map((t) => BigInt(t));
+  for (let i = 1; i < ns.length; ++i) assert.ok(ns[i] >= ns[i - 1], `time went back: ${ns.slice(Math.max(0, i - 3), i + 3).join(" ")}`);
+  assert.ok(ns[0] >= 1000000000n && ns[ns.length - 1] < 60000000000n, `time ${ns[0]}..${ns[ns.length - 1]} is not the dataset's`);
+  client.close();
+  console.log("ok");
+}
+
+main().then(() => process.exit(0), (e) => { console.error(e); process.exit(1); });
