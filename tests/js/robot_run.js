@@ -78,7 +78,9 @@ function echo(dir, topic) {
 
 /// A Foxglove client (the npm package's) on ws://127.0.0.1:port; resolves once connected.
 function connect(port) {
-  const client = new FoxgloveClient({ ws: new WebSocket(`ws://127.0.0.1:${port}`, [FoxgloveClient.SUPPORTED_SUBPROTOCOL]) });
+  const ws = new WebSocket(`ws://127.0.0.1:${port}`, [FoxgloveClient.SUPPORTED_SUBPROTOCOL]);
+  const client = new FoxgloveClient({ ws });
+  client.ws = ws;  // the client keeps its own private
   client.channels = new Map();
   client.statuses = [];
   client.on("advertise", (channels) => channels.forEach((c) => client.channels.set(c.id, c)));

@@ -10,6 +10,7 @@
 #include <map>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -100,7 +101,8 @@ class WsServer::Impl {
  private:
   bool validate(Handle h) {
     auto con = server_.get_con_from_hdl(h);
-    if (clients_.size() >= options_.max_clients) {
+    // Handshakes in progress count: many at once must not all pass before the first one opens.
+    if (admitted_.size() >= options_.max_clients) {
       con->set_status(websocketpp::http::status_code::service_unavailable);
       con->set_body("conbe-bridge: " + std::to_string(options_.max_clients) + " clients already (max_clients)\n");
       return false;
@@ -108,6 +110,7 @@ class WsServer::Impl {
     for (const auto& p : con->get_requested_subprotocols()) {
       if (p == kSubprotocol) {
         con->select_subprotocol(kSubprotocol);
+        admitted_.insert(h);
         return true;
       }
     }
@@ -124,6 +127,7 @@ class WsServer::Impl {
   }
 
   void closed(Handle h) {
+    admitted_.erase(h);
     const auto it = clients_.find(h);
     if (it == clients_.end()) return;
     hooks_.disconnect(it->second);
@@ -153,7 +157,7 @@ class WsServer::Impl {
     const std::filesystem::path file = std::filesystem::path(options_.dashboard_dir) / name;
     std::ifstream in;
     if (!options_.dashboard_dir.empty() && plain_file_name(name)) in.open(file, std::ios::binary);
-    if (!in) {
+    if (!in.is_open() || !in) {  // a stream never opened (a refused name) is not in a failed state
       con->set_status(websocketpp::http::status_code::not_found);
       con->set_body("not found: " + path + "\n");
       return;
@@ -200,6 +204,7 @@ class WsServer::Impl {
   std::atomic<size_t> open_clients_{0};
   Endpoint server_;
   std::map<Handle, ClientId, std::owner_less<Handle>> clients_;  // touched on the server thread only
+  std::set<Handle, std::owner_less<Handle>> admitted_;            // past the handshake check, until closed
   std::optional<asio::steady_timer> timer_;
   bool stopping_ = false;  // server thread only
   uint64_t ticks_ = 0;
