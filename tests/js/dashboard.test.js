@@ -39,7 +39,11 @@ async function main() {
     const theirs = await monitor.lines();
     const last = theirs[theirs.length - 1];
     // The page shows the last frame's emotion once it has it (the dashboard draws at 10 Hz).
-    await page.waitForFunction((seq) => window.conbeDashboard.emotionSeq() === seq, { timeout: 30000 }, last.frame.seq);
+    await page.waitForFunction((seq) => window.conbeDashboard.emotionSeq() === seq, { timeout: 30000 }, last.frame.seq)
+      .catch(async (e) => {
+        throw new Error(`the page's last emotion is frame ${await page.evaluate(() => window.conbeDashboard.emotionSeq())}, ` +
+          `conbe-monitor's ${last.frame.seq} (${e.message}); errors: ${errors.join("; ")}`);
+      });
     await r.sleep(300);
     const shown = await page.$eval("#emotion-expressed", (e) => e.textContent);
     assert.equal(shown, kEmotions[last.expressed], `the page shows ${shown}, the robot expressed ${kEmotions[last.expressed]} last`);

@@ -1,44 +1,51 @@
 #include "conbe/bridge/client_queue.hpp"
 
+#include <algorithm>
+
 namespace conbe::bridge {
 
 bool ClientQueue::push_control(std::string json) {
-  if (control_.size() >= limits_.control_messages) return false;
-  control_.push_back(std::move(json));
+  if (control_count_ >= limits_.control_messages) return false;
+  items_.push_back({true, std::move(json)});
+  ++control_count_;
   return true;
 }
 
 void ClientQueue::push_data(std::string frame) {
   data_bytes_ += frame.size();
-  data_.push_back(std::move(frame));
+  ++data_count_;
+  items_.push_back({false, std::move(frame)});
   // Keep the newest: a frame bigger than the byte bound alone still goes out (it is the newest).
-  while (data_.size() > 1 && (data_.size() > limits_.data_messages || data_bytes_ > limits_.data_bytes)) {
-    data_bytes_ -= data_.front().size();
-    data_.pop_front();
-    ++dropped_;
-  }
+  while (data_count_ > 1 && (data_count_ > limits_.data_messages || data_bytes_ > limits_.data_bytes)) drop_oldest_data();
+}
+
+void ClientQueue::drop_oldest_data() {
+  // Control messages are few (a full queue is data): the oldest data frame is near the front.
+  const auto it = std::find_if(items_.begin(), items_.end(), [](const Item& i) { return !i.control; });
+  data_bytes_ -= it->data.size();
+  --data_count_;
+  items_.erase(it);
+  ++dropped_;
 }
 
 void ClientQueue::push_time(std::string frame) { time_ = std::move(frame); }
 
 std::optional<Outgoing> ClientQueue::pop() {
-  if (!control_.empty()) {
-    Outgoing out{false, std::move(control_.front())};
-    control_.pop_front();
-    return out;
-  }
   if (time_) {
     Outgoing out{true, std::move(*time_)};
     time_.reset();
     return out;
   }
-  if (!data_.empty()) {
-    Outgoing out{true, std::move(data_.front())};
-    data_bytes_ -= out.data.size();
-    data_.pop_front();
-    return out;
+  if (items_.empty()) return std::nullopt;
+  Item item = std::move(items_.front());
+  items_.pop_front();
+  if (item.control) {
+    --control_count_;
+  } else {
+    --data_count_;
+    data_bytes_ -= item.data.size();
   }
-  return std::nullopt;
+  return Outgoing{!item.control, std::move(item.data)};
 }
 
 }  // namespace conbe::bridge

@@ -129,6 +129,19 @@ TEST(Bridge, FollowsTheGraph_GoneChannelsUnadvertisedAndTheirSubscriptionsEnd_Sa
   EXPECT_EQ(back[0]["channels"][0]["id"], id);
 }
 
+TEST(Bridge, AChannelsLastSamplesGoOutBeforeItsUnadvertise) {
+  cb::Bridge b({}, &lookup);
+  b.on_graph({kEmotion});
+  const auto c = b.connect();
+  drain(b, c);
+  subscribe(b, c, 1, 1);
+  b.on_sample(1, sample(3));
+  b.on_graph({});  // the robot stopped right after its last frame
+  std::vector<std::string> order;
+  while (auto out = b.next(c)) order.push_back(out->binary ? std::to_string(static_cast<int>(out->data[0])) : json::parse(out->data)["op"].get<std::string>());
+  EXPECT_EQ(order, (std::vector<std::string>{"2", "1", "unadvertise"}));  // time, the data, then unadvertise
+}
+
 TEST(Bridge, SamplesGoToSubscribersOnlyWithTheirFrameStampAndTimeFollowsTheFrames) {
   cb::Bridge b({}, &lookup);
   b.on_graph({kEmotion, kKeyValue});

@@ -84,20 +84,19 @@ TEST(ClientQueue, ByteBoundDropsToo_ButTheNewestAlwaysStays) {
   EXPECT_EQ(q.data_bytes(), 0u);
 }
 
-TEST(ClientQueue, ControlFirstThenNewestTimeThenData_ControlNeverDroppedButBounded) {
+TEST(ClientQueue, NewestTimeFirstThenControlAndDataInOrder_ControlNeverDroppedButBounded) {
   cb::ClientQueue q({2, 1000, 2});
   q.push_data("d1");
   q.push_time("t1");
   q.push_time("t2");
-  EXPECT_TRUE(q.push_control("c1"));
+  EXPECT_TRUE(q.push_control("c1"));  // e.g. the unadvertise of d1's channel: after d1
+  q.push_data("d2");
+  q.push_data("d3");  // over 2 data: d1 goes, c1 stays
   EXPECT_TRUE(q.push_control("c2"));
   EXPECT_FALSE(q.push_control("c3"));  // over the limit: the caller closes the connection
-  auto a = q.pop(), b = q.pop(), c = q.pop(), d = q.pop();
-  EXPECT_EQ(a->data, "c1");
-  EXPECT_FALSE(a->binary);
-  EXPECT_EQ(b->data, "c2");
-  EXPECT_EQ(c->data, "t2");
-  EXPECT_TRUE(c->binary);
-  EXPECT_EQ(d->data, "d1");
-  EXPECT_FALSE(q.pop());
+  EXPECT_EQ(q.dropped(), 1u);
+  std::vector<std::string> order;
+  while (auto out = q.pop()) order.push_back(out->data + (out->binary ? "b" : "t"));
+  EXPECT_EQ(order, (std::vector<std::string>{"t2b", "c1t", "d2b", "d3b", "c2t"}));
+  EXPECT_TRUE(q.empty());
 }

@@ -5,7 +5,9 @@ import { parse } from "@foxglove/rosmsg";
 import { MessageReader } from "@foxglove/rosmsg2-serialization";
 
 export class Connection {
-  /// wants(topic, schemaName): whether to subscribe; onMessage(topic, message, logTimeNs); onState(text, ok)
+  /// wants(topic, schemaName): false, true (decode each message) or "lazy" (onMessage gets a function
+  /// that decodes: for images, decoded only when drawn); onMessage(topic, message, logTimeNs, schemaName);
+  /// onState(text, ok)
   constructor(url, { wants, onMessage, onTime, onState, onStatus }) {
     Object.assign(this, { url, wants, onMessage, onTime, onState, onStatus });
     this.retryMs = 500;
@@ -32,8 +34,10 @@ export class Connection {
     if (msg.op === "advertise") {
       const subscribe = [];
       for (const c of msg.channels) {
-        if (c.encoding !== "cdr" || c.schemaEncoding !== "ros2msg" || !this.wants(c.topic, c.schemaName)) continue;
-        this.channels.set(c.id, { topic: c.topic, schemaName: c.schemaName, reader: new MessageReader(parse(c.schema, { ros2: true })) });
+        const want = c.encoding === "cdr" && c.schemaEncoding === "ros2msg" && this.wants(c.topic, c.schemaName);
+        if (!want) continue;
+        this.channels.set(c.id, { topic: c.topic, schemaName: c.schemaName, lazy: want === "lazy",
+          reader: new MessageReader(parse(c.schema, { ros2: true })) });
         const id = this.nextSubscription++;
         this.subscriptions.set(id, c.id);
         subscribe.push({ id, channelId: c.id });
@@ -56,7 +60,9 @@ export class Connection {
       const channel = this.channels.get(this.subscriptions.get(view.getUint32(1, true)));
       if (!channel) return;  // unsubscribed meanwhile
       const logTime = view.getBigUint64(5, true);
-      this.onMessage(channel.topic, channel.reader.readMessage(new Uint8Array(buffer, 13)), logTime, channel.schemaName);
+      const bytes = new Uint8Array(buffer, 13);
+      const message = channel.lazy ? () => channel.reader.readMessage(bytes) : channel.reader.readMessage(bytes);
+      this.onMessage(channel.topic, message, logTime, channel.schemaName);
     }
   }
 }

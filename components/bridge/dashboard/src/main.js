@@ -66,7 +66,8 @@ const handlers = {
 };
 
 function wants(topic, schemaName) {
-  return topic in handlers || schemaName === "sensor_msgs/msg/Image";
+  if (schemaName === "sensor_msgs/msg/Image") return "lazy";  // decoded only when drawn (10 Hz at most)
+  return topic in handlers;
 }
 
 function onMessage(topic, message, _logTime, schemaName) {
@@ -150,7 +151,8 @@ function draw() {
   const levels = ["OK", "WARN", "ERROR", "STALE"];
   table($("health"), [...state.health.values()].sort((a, b) => a.name.localeCompare(b.name)).map((h) =>
     `<tr class="level${h.level}"><td>${h.name}</td><td>${levels[h.level] ?? h.level}</td><td>${escape(h.message)}</td><td>${escape(h.hardware_id)}</td></tr>`));
-  for (const [topic, image] of state.images) drawImage($("images"), topic, image);
+  for (const [topic, decode] of state.images) drawImage($("images"), topic, decode());
+  state.images.clear();
 }
 
 function escape(text) {

@@ -1,10 +1,12 @@
 #pragma once
-// What waits to be sent to one WebSocket client. Data (message frames) is bounded in count and
-// bytes: when a slow or stalled client's queue is full, the oldest frame goes and is counted, so a
-// client never holds back DDS, the other clients, or the bridge's memory. Control messages (server
-// info, advertise, status, parameter values) are never dropped; they are few, but a client that sends
-// requests and never reads the answers could pile them up, so their bound is a limit: past it the
-// bridge closes that connection. Of the time messages only the newest is kept.
+// What waits to be sent to one WebSocket client, in order: control messages (server info, advertise,
+// unadvertise, status, parameter values) and data (message frames) in one FIFO, so a channel's last
+// messages go out before its unadvertise (the client forgets the subscription then). Data is bounded
+// in count and bytes: when a slow or stalled client's queue is full, the oldest data frame goes and
+// is counted, so a client never holds back DDS, the other clients, or the bridge's memory. Control
+// messages are never dropped; they are few, but a client that sends requests and never reads the
+// answers could pile them up, so their bound is a limit: past it the bridge closes that connection.
+// Of the time messages only the newest is kept, and it goes first.
 
 #include <cstddef>
 #include <cstdint>
@@ -35,19 +37,26 @@ class ClientQueue {
   void push_data(std::string frame);
   /// A binary time frame; replaces one not sent yet.
   void push_time(std::string frame);
-  /// Control first, then time, then data oldest first.
+  /// The newest time first, then control and data in the order they came.
   [[nodiscard]] std::optional<Outgoing> pop();
 
   [[nodiscard]] uint64_t dropped() const { return dropped_; }
-  [[nodiscard]] size_t data_messages() const { return data_.size(); }
+  [[nodiscard]] size_t data_messages() const { return data_count_; }
   [[nodiscard]] size_t data_bytes() const { return data_bytes_; }
-  [[nodiscard]] bool empty() const { return control_.empty() && !time_ && data_.empty(); }
+  [[nodiscard]] bool empty() const { return items_.empty() && !time_; }
 
  private:
+  struct Item {
+    bool control = false;
+    std::string data;
+  };
+  void drop_oldest_data();
+
   QueueLimits limits_;
-  std::deque<std::string> control_;
+  std::deque<Item> items_;
   std::optional<std::string> time_;
-  std::deque<std::string> data_;
+  size_t control_count_ = 0;
+  size_t data_count_ = 0;
   size_t data_bytes_ = 0;
   uint64_t dropped_ = 0;
 };
