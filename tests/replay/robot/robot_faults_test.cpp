@@ -163,7 +163,7 @@ TEST(RobotFaults, SigkillOfTheLauncherLeavesEveryServoWithTorqueOff) {
   }
   ASSERT_TRUE(torque && all_torque(*torque, 1)) << (torque ? describe(*torque) : "no dump") << "\n" << launch.output();
   const auto pids = started_pids(launch.output());
-  ASSERT_EQ(pids.size(), 10u) << launch.output();
+  ASSERT_EQ(pids.size(), 11u) << launch.output();  // sim.yaml: ten robot components and conbe-bridge
 
   launch.signal(SIGKILL);
   ASSERT_EQ(launch.wait(10s), 128 + SIGKILL);
