@@ -31,6 +31,7 @@ async function main() {
   let messages = 0, bytes = 0, measuring = false;
   await r.waitFor("features advertised", () => [...clients[0].channels.values()].some((c) => c.topic === "/conbe/features/hand"));
   await r.sleep(1000);
+  const channels = clients[0].channels.size;
   for (const [k, client] of clients.entries()) {
     for (const ch of client.channels.values()) {
       const reader = ch.topic === "/conbe/features/hand" && k === 0 ? new MessageReader(parse(ch.schema, { ros2: true })) : null;
@@ -57,7 +58,7 @@ async function main() {
   const result = { bridge_cpu: cpu(own.bridge.pid, t0.bridge), monitor_cpu: cpu(monitor.pid, t0.monitor), rss: rssKb(own.bridge.pid), monitor_rss: rssKb(monitor.pid) };
   await robot.launch.exited;
   latencies.sort((a, b) => a - b);
-  console.log(`window ${wall_s.toFixed(1)} s; two clients on every channel (${clients[0].channels.size} channels)`);
+  console.log(`window ${wall_s.toFixed(1)} s; two clients on every channel (${channels} channels)`);
   console.log(`  bridge:  CPU ${result.bridge_cpu.toFixed(1)} % of one core, RSS ${(result.rss / 1024).toFixed(1)} MiB; ${messages} messages, ${(bytes / wall_s / 1024).toFixed(0)} KiB/s to the clients`);
   console.log(`  latency replay publish -> client (features/hand, ${latencies.length} frames): p50 ${pct(latencies, 0.5).toFixed(2)} ms, p99 ${pct(latencies, 0.99).toFixed(2)} ms, max ${latencies[latencies.length - 1].toFixed(2)} ms`);
   console.log(`  anchor conbe-monitor echo features/hand --json: CPU ${result.monitor_cpu.toFixed(1)} %, RSS ${(result.monitor_rss / 1024).toFixed(1)} MiB`);
