@@ -6,7 +6,7 @@
 # restarted replay continues the stream's time from ${run_dir}/replay_position.yaml). A
 # SIGKILLed hw_dynamixel leaves the servos' torque on until it is back (nothing in software can do
 # otherwise); see docs/architecture.md for what each restart means.
-description: replay (both cameras) -> dopamine -> motivation -> cognition -> emotion -> behavior -> motion -> hw_dynamixel on conbe-dxl-sim; eyes headless
+description: replay (both cameras) -> dopamine -> motivation -> cognition -> emotion -> behavior -> motion -> hw_dynamixel on conbe-dxl-sim; eyes headless; conbe-bridge on port 8765
 ready: notify
 stop_timeout_s: 8
 components:
@@ -58,6 +58,11 @@ components:
     # or whose motion stops publishing, fails at once with one line naming the last stage each
     # frame reached (docs/architecture.md), instead of hanging.
     overrides: ["stall_after_s:=10"]
+  - name: bridge
+    executable: conbe-bridge      # ws://HOST:8765 (Foxglove), http://HOST:8765/ (dashboard); bridge.bind_port:=0 for any free port
+    restart: on-failure
+    params: config/bridge.yaml
+    overrides: ["port_file:=${run_dir}/bridge_port"]
   - name: replay
     executable: conbe-replay
     restart: on-failure          # continues the stream's time from its state file (no stamp goes back)

@@ -141,7 +141,7 @@ int main(int argc, char** argv) {
   setenv("ROS_DOMAIN_ID", std::to_string(conbe::testing::unique_domain_id()).c_str(), 1);
 
   Process launch({bin("conbe-launch"), std::string(CONBE_SOURCE_DIR) + "/bringup/sim.yaml", "--run-dir", dir.file("run"),
-                  "dataset:=" + dataset, "replay.loop:=true"});
+                  "dataset:=" + dataset, "replay.loop:=true", "bridge.bind_port:=0"});
   if (!launch.wait_for_output("in realtime", 300s)) {
     std::printf("the robot did not start playing\n%s", launch.output().c_str());
     return 1;

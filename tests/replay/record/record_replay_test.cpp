@@ -88,7 +88,7 @@ TEST(RecordReplay, Condition1RecordedWholeAndAKilledRecorderRecovered) {
 
   const conbe::testing::TempDir dir;
   conbe::testing::Process launch({conbe::testing::bin("conbe-launch"), kSource + "/bringup/sim.yaml", "--run-dir",
-                                  dir.file("run"), "dataset:=" + kBuild + "/datasets/condition1"});
+                                  dir.file("run"), "dataset:=" + kBuild + "/datasets/condition1", "bridge.bind_port:=0"});
   // The victim dies as a SIGKILL leaves it: mid-run, once some chunks are on disk.
   const auto deadline = std::chrono::steady_clock::now() + 300s;
   while (launch.running() && std::chrono::steady_clock::now() < deadline) {
@@ -238,7 +238,7 @@ TEST(RecordReplay, TheRobotRecomputesTheRecordedEmotionsAndBehaviorsBitForBit) {
   conbe::testing::Process recorder({conbe::testing::bin("conbe-record"), "-o", recomputed, "--topics", "emotion", "behavior",
                                     "joint_targets/*", "features/*"});
   ASSERT_TRUE(recorder.wait_for_output("recording to", 60s)) << recorder.output();
-  conbe::testing::Process launch({conbe::testing::bin("conbe-launch"), launch_file, "--run-dir", dir.file("run")});
+  conbe::testing::Process launch({conbe::testing::bin("conbe-launch"), launch_file, "--run-dir", dir.file("run"), "bridge.bind_port:=0"});
   ASSERT_EQ(launch.wait(300s), 0) << launch.output();
   std::this_thread::sleep_for(1s);  // the last samples on the wire reach the recorder
   ASSERT_EQ(recorder.stop(), 0) << recorder.output();

@@ -119,7 +119,8 @@ std::map<std::string, TopicSeen> last_progress(const std::string& output) {
 conbe::testing::Process launch_robot(const fs::path& run_dir, const fs::path& latency_csv) {
   return conbe::testing::Process(
       {conbe::testing::bin("conbe-launch"), kSource + "/bringup/sim.yaml", "--run-dir", run_dir.string(),
-       "dataset:=" + kBuild + "/datasets/condition1", "replay.loop:=true", "hw_dynamixel.latency_log:=" + latency_csv.string(),
+       "dataset:=" + kBuild + "/datasets/condition1", "replay.loop:=true", "bridge.bind_port:=0",
+       "hw_dynamixel.latency_log:=" + latency_csv.string(),
        "stall_detector.report_period_s:=0.25",
        "stall_detector.live_topics:=[joint_targets/arm, joint_targets/head, eyes/image]"});
 }
@@ -255,7 +256,7 @@ TEST(RobotFaults, AStoppedComponentFailsTheRunNamingTheLastStageTheFramesReached
   const conbe::testing::TempDir dir;
   const fs::path csv = dir.file("latency.csv");
   conbe::testing::Process launch({conbe::testing::bin("conbe-launch"), kSource + "/bringup/sim.yaml", "--run-dir",
-                                  dir.file("run"), "dataset:=" + kBuild + "/datasets/condition1", "replay.loop:=true",
+                                  dir.file("run"), "dataset:=" + kBuild + "/datasets/condition1", "replay.loop:=true", "bridge.bind_port:=0",
                                   "hw_dynamixel.latency_log:=" + csv.string(), "stall_detector.stall_after_s:=4"});
   ASSERT_NO_FATAL_FAILURE(run_robot_until_frames_reach_the_bus(launch, csv));
   const auto pids = started_pids(launch.output());
@@ -279,7 +280,7 @@ TEST(RobotFaults, SigkillOfTheLauncherLeavesEveryServoWithTorqueOff) {
   const fs::path run_dir = dir.file("run");
   const fs::path dump = run_dir / "dxl_registers.json";
   conbe::testing::Process launch({conbe::testing::bin("conbe-launch"), kSource + "/bringup/sim.yaml", "--run-dir",
-                                  run_dir.string(), "dataset:=" + kBuild + "/datasets/condition1",
+                                  run_dir.string(), "dataset:=" + kBuild + "/datasets/condition1", "bridge.bind_port:=0",
                                   "replay.loop:=true"});
   // Running: the replay plays and every servo holds torque.
   ASSERT_TRUE(launch.wait_for_output("replay | ", 180s) && launch.wait_for_output("in realtime", 120s))
@@ -292,7 +293,7 @@ TEST(RobotFaults, SigkillOfTheLauncherLeavesEveryServoWithTorqueOff) {
   }
   ASSERT_TRUE(torque && all_torque(*torque, 1)) << (torque ? describe(*torque) : "no dump") << "\n" << launch.output();
   const auto pids = started_pids(launch.output());
-  ASSERT_EQ(pids.size(), 11u) << launch.output();
+  ASSERT_EQ(pids.size(), 12u) << launch.output();  // sim.yaml: ten robot components, the stall detector and conbe-bridge
 
   launch.signal(SIGKILL);
   ASSERT_EQ(launch.wait(10s), 128 + SIGKILL);
