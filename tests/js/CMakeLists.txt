@@ -23,6 +23,7 @@ if(TARGET conbe-record AND TARGET conbe-mcap)
   set_tests_properties(McapRecording.ReadByFoxglovesMcapAndCdrReaders PROPERTIES
     FIXTURES_REQUIRED "js_tools;mcap_recording" LABELS integration TIMEOUT 300
     ENVIRONMENT NODE_PATH=${CMAKE_BINARY_DIR}/js/node_modules)
+endif()
 
 # conbe-bridge with the sim robot (bringup/sim.yaml), on a DDS domain of the test's own.
 if(TARGET conbe-bridge)
