@@ -58,3 +58,43 @@ function(conbe_test_needs test)
     endif()
   endforeach()
 endfunction()
+
+# conbe_add_fuzzer(NAME OUT SOURCES files... [LIBS -lx ...]): a libFuzzer executable bin/NAME built by
+# clang++ (the project's compiler may be g++) with -fsanitize=fuzzer,address,undefined, only when
+# clang++ accepts -fsanitize=fuzzer. OUT is set to its path in the caller's scope, or to "" when it
+# cannot be built (tests then skip it). SOURCES are relative to the caller's folder; its include/ is on
+# the include path.
+function(conbe_add_fuzzer name out)
+  cmake_parse_arguments(FUZZ "" "" "SOURCES;LIBS" ${ARGN})
+  set(${out} "" PARENT_SCOPE)
+  find_program(CONBE_CLANGXX NAMES clang++ clang++-16 clang++-15 clang++-14)
+  if(NOT CONBE_CLANGXX)
+    return()
+  endif()
+  if(NOT DEFINED CACHE{CONBE_CLANG_HAS_LIBFUZZER})
+    set(probe ${CMAKE_BINARY_DIR}/CMakeFiles/fuzz_probe.cpp)
+    file(WRITE ${probe} "extern \"C\" int LLVMFuzzerTestOneInput(const unsigned char*, unsigned long){return 0;}\n")
+    execute_process(COMMAND ${CONBE_CLANGXX} -fsanitize=fuzzer ${probe} -o ${CMAKE_BINARY_DIR}/CMakeFiles/fuzz_probe
+                    RESULT_VARIABLE probe_result OUTPUT_QUIET ERROR_QUIET)
+    if(probe_result EQUAL 0)
+      set(CONBE_CLANG_HAS_LIBFUZZER ON CACHE INTERNAL "clang++ accepts -fsanitize=fuzzer")
+    else()
+      set(CONBE_CLANG_HAS_LIBFUZZER OFF CACHE INTERNAL "clang++ accepts -fsanitize=fuzzer")
+    endif()
+  endif()
+  if(NOT CONBE_CLANG_HAS_LIBFUZZER)
+    return()
+  endif()
+  set(binary ${CMAKE_BINARY_DIR}/bin/${name})
+  list(TRANSFORM FUZZ_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+  add_custom_command(
+    OUTPUT ${binary}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/bin
+    COMMAND ${CONBE_CLANGXX} -std=c++20 -O1 -g -Wall -Wextra -Werror -fsanitize=fuzzer,address,undefined
+            -I ${CMAKE_CURRENT_SOURCE_DIR}/include ${FUZZ_SOURCES} ${FUZZ_LIBS} -o ${binary}
+    DEPENDS ${FUZZ_SOURCES}
+    COMMENT "clang++ -fsanitize=fuzzer: ${name}"
+    VERBATIM)
+  add_custom_target(${name} ALL DEPENDS ${binary})
+  set(${out} ${binary} PARENT_SCOPE)
+endfunction()
