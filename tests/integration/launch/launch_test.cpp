@@ -17,12 +17,14 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <thread>
 
 using namespace std::chrono_literals;
 using conbe::testing::bin;
 using conbe::testing::Process;
+using conbe::testing::started_pids;
 using conbe::testing::TempDir;
 using ::testing::HasSubstr;
 
@@ -84,10 +86,9 @@ class Launch : public ::testing::Test {
     ASSERT_TRUE(launch.wait_for_output("listener | ", 60s) && launch.wait_for_output("heard step", 60s)) << launch.output();
     std::ofstream(hang).put('x');
     ASSERT_TRUE(launch.wait_for_output("hanging in a callback", 20s)) << launch.output();
-    const std::string out = launch.output();
-    const auto at = out.rfind("started listener (pid ");
-    ASSERT_NE(at, std::string::npos) << out;
-    const pid_t pid = static_cast<pid_t>(std::stol(out.substr(at + 22)));
+    const auto pids = started_pids(launch.output());
+    ASSERT_TRUE(pids.count("listener")) << launch.output();
+    const pid_t pid = pids.at("listener");
     if (cleaned_meanwhile) launch.signal(SIGSTOP);  // no reaping, no restart until the cleaning is done
     ASSERT_EQ(::kill(pid, SIGKILL), 0);
     std::filesystem::remove(hang);
@@ -296,30 +297,50 @@ TEST_F(Launch, CleansSharedMemoryThatACrashedFastDdsProcessLeft) {
   auto shm_files = [] {
     std::set<std::string> names;
     for (const auto& e : std::filesystem::directory_iterator("/dev/shm"))
-      if (e.path().filename().string().rfind("fastrtps_", 0) == 0) names.insert(e.path().filename().string());
+      if (e.path().filename().string().find("fastrtps_") != std::string::npos) names.insert(e.path().filename().string());
+    return names;
+  };
+  // /dev/shm is the machine's: tests running in parallel create and keep files in it while this one
+  // runs, and the launcher rightly keeps every port a live process maps. The victim's files are the
+  // ones it mapped itself (its segment and its ports), with their lock and semaphore files.
+  auto mapped_by = [](pid_t pid) {
+    std::set<std::string> names;
+    std::ifstream maps("/proc/" + std::to_string(pid) + "/maps");
+    const std::string prefix = "/dev/shm/";
+    for (std::string line; std::getline(maps, line);)
+      if (const auto at = line.find(prefix); at != std::string::npos) names.insert(line.substr(at + prefix.size()));
     return names;
   };
   const auto before = shm_files();
+  std::set<std::string> victims_files;
   {
     Process victim({bin("conbe-monitor"), "hz", "nothing"});
+    // Its segment (fastrtps_<16 hex>) and a port (fastrtps_port<N>), both new.
+    const auto maps_new = [&](bool port) {
+      return std::any_of(victims_files.begin(), victims_files.end(), [&](const std::string& f) {
+        return (f.rfind("fastrtps_port", 0) == 0) == port && !before.count(f);
+      });
+    };
     ASSERT_TRUE(wait_until([&] {
-      for (const auto& f : shm_files())
-        if (!before.count(f)) return true;
-      return false;
-    })) << "the monitor made no shared memory";
+      victims_files = mapped_by(victim.pid());
+      return maps_new(true) && maps_new(false);
+    })) << "the monitor mapped no segment and port of its own";
     victim.signal(SIGKILL);
     victim.wait(10s);
   }
   std::set<std::string> leftovers;
-  for (const auto& f : shm_files())
-    if (!before.count(f)) leftovers.insert(f);
+  for (const auto& f : shm_files()) {
+    if (before.count(f)) continue;
+    for (const auto& own : victims_files)
+      if (f == own || f == own + "_el" || f == own + "_sl" || f == "sem." + own + "_mutex") leftovers.insert(f);
+  }
   ASSERT_FALSE(leftovers.empty());
 
   const std::string exe = script("quick.sh", "#!/bin/sh\nexit 0\n");
   Process launch({bin("conbe-launch"), launch_file(component("quick", exe, "    ready: started\n"))});
   EXPECT_EQ(launch.wait(20s), 0) << launch.output();
-  // /dev/shm is the machine's: a launcher of a test running in parallel may clean the victim's files
-  // first (the cleaning itself is checked on a private folder above). Whoever did, they are gone.
+  // A launcher of a test running in parallel may clean the victim's files first (the cleaning itself
+  // is checked on a private folder above). Whoever did, they are gone.
   if (launch.output().find("removed stale Fast DDS shared memory") == std::string::npos)
     std::cout << "another launcher cleaned the victim's shared memory first\n";
   for (const auto& f : leftovers) EXPECT_FALSE(std::filesystem::exists("/dev/shm/" + f)) << f;
