@@ -79,7 +79,10 @@ components:
     restart: on-failure          # continues the stream's time from its state file (no stamp goes back)
     params: config/replay.yaml
     # Wait until the whole chain is connected before the first frame; keep the stream position.
+    # The run is done once the last frame reached behavior, the chain's last per-frame stage (at
+    # motivation, the launcher would stop cognition and emotion before the last frames' states).
     # image/<camera> as conbe-camera's publish_image, 10 of 30 fps: the dashboard's and Foxglove's camera views.
     overrides: ["graph_topics:=[dopamine, motivation, factors, emotion, behavior, joint_targets/arm, joint_targets/head]",
+                "terminal_topics:=[behavior]",
                 "state_file:=${run_dir}/replay_position.yaml", "publish_image:=true", "image_every:=3"]
     on_exit: shutdown              # the end of the dataset ends the run

@@ -146,7 +146,16 @@ struct Replay {
     return false;
   }
 
-  /// Publishes every frame that may go now. Runs on the spin thread only.
+  // At most this many frames (or recorded messages) per turn of the spin thread. Readers are
+  // drained between turns: a replay that fell behind its schedule (a loaded machine, where
+  // decoding two cameras is slower than real time) once published its whole backlog in one turn,
+  // and its terminal reader's keep-last history overwrote the frames coming out meanwhile (issue
+  // 13: 8,222 of 68,152 motivation samples skipped over in a 40-minute soak). The next turn is 1 ms
+  // later, so this bounds a catch-up at 8 frames per millisecond.
+  static constexpr int kFramesPerTurn = 8;
+  static constexpr int kMessagesPerTurn = 64;
+
+  /// Publishes the frames that may go now, up to kFramesPerTurn. Runs on the spin thread only.
   void pump() {
     if (pumping || finished_publishing) return;
     pumping = true;
@@ -158,7 +167,7 @@ struct Replay {
       finish_if_done();
       return;
     }
-    while (node->ok()) {
+    for (int turn = 0; turn < kFramesPerTurn && node->ok(); ++turn) {
       const auto stamp = player->peek_stamp_ns();
       if (!stamp || (published == 0 && player->loops() > 0)) {
         if (published == 0) {
@@ -215,7 +224,7 @@ struct Replay {
 
   /// The recording's messages that may go now, as recorded (paced by their log times).
   void pump_recording() {
-    while (node->ok()) {
+    for (int turn = 0; turn < kMessagesPerTurn && node->ok(); ++turn) {
       if (recording->ended()) {
         finished_publishing = true;
         if (const auto error = recording->error()) {

@@ -2,6 +2,7 @@
 #include "conbe/runtime/node.hpp"
 
 #include "conbe/runtime/command_line.hpp"
+#include "conbe/runtime/sequence_gaps.hpp"
 #include "conbe/runtime/time.hpp"
 #include "cdr_conversion.hpp"
 #include "dds_entities.hpp"
@@ -225,7 +226,15 @@ struct ReaderEntry {
   std::function<void(const void*)> callback;
   std::unique_ptr<ReaderListener> listener;
   uint64_t received = 0;
+  SequenceGaps gaps;  // samples the reader's history overwrote before they were taken (and any other)
 };
+
+SequenceGaps::WriterId writer_id(const eprosima::fastrtps::rtps::GUID_t& guid) {
+  SequenceGaps::WriterId id{};
+  std::copy(std::begin(guid.guidPrefix.value), std::end(guid.guidPrefix.value), id.begin());
+  std::copy(std::begin(guid.entityId.value), std::end(guid.entityId.value), id.begin() + 12);
+  return id;
+}
 
 class DiscoveryListener : public dds::DomainParticipantListener {
  public:
@@ -661,8 +670,10 @@ class NodeImpl {
     return executor_.exit_code();
   }
 
-  /// "samples: published TOPIC=N ... received TOPIC=N lost=L ..." (DDS topic names; lost: the
-  /// reader's SAMPLE_LOST count, samples a reliable writer gave up on, e.g. overwritten keep-last).
+  /// "samples: published TOPIC=N ... received TOPIC=N lost=L skipped=S ..." (DDS topic names; lost:
+  /// the reader's SAMPLE_LOST count, samples a writer gave up on; skipped: samples of its writers
+  /// the component never took, SAMPLE_LOST's included and those its own keep-last history
+  /// overwrote while the component was busy, which Fast DDS does not count).
   std::string sample_summary() {
     std::ostringstream s;
     s << "samples:";
@@ -671,7 +682,8 @@ class NodeImpl {
     for (const auto& r : readers_) {
       dds::SampleLostStatus lost;
       r->reader->get_sample_lost_status(lost);
-      s << " received " << r->reader->get_topicdescription()->get_name() << "=" << r->received << " lost=" << lost.total_count;
+      s << " received " << r->reader->get_topicdescription()->get_name() << "=" << r->received << " lost=" << lost.total_count
+        << " skipped=" << r->gaps.missed();
     }
     return s.str();
   }
@@ -684,6 +696,8 @@ class NodeImpl {
     }
     dds::SampleInfo info;
     while (!executor_.stopped() && e->reader->take_next_sample(e->sample.get(), &info) == ReturnCode_t::RETCODE_OK) {
+      // On the executor's thread, as `received` and the diagnostics that read both.
+      e->gaps.saw(writer_id(info.sample_identity.writer_guid()), static_cast<uint64_t>(info.sample_identity.sequence_number().to64long()));
       if (!info.valid_data) continue;
       ++e->received;
       e->callback(e->sample.get());
@@ -713,15 +727,19 @@ class NodeImpl {
       status.values().push_back(kv);
     };
     add("pid", std::to_string(self_.pid));
-    uint64_t published = 0, failed = 0, received = 0;
+    uint64_t published = 0, failed = 0, received = 0, skipped = 0;
     for (const auto& w : writers_) {
       published += w->written();
       failed += w->failed();
     }
-    for (const auto& r : readers_) received += r->received;
+    for (const auto& r : readers_) {
+      received += r->received;
+      skipped += r->gaps.missed();
+    }
     add("samples_published", std::to_string(published));
     add("samples_failed", std::to_string(failed));
     add("samples_received", std::to_string(received));
+    add("samples_skipped", std::to_string(skipped));
     for (const auto& [k, v] : values_) add(k, v);
     if (final) add("final", "true");
     array.status().push_back(status);

@@ -154,7 +154,7 @@ int main(int argc, char** argv) {
   // 2. Lockstep, as fast as the chain goes.
   const auto lock_start = std::chrono::steady_clock::now();
   Process lockstep({bin("conbe-launch"), launch_file, "--run-dir", dir.file("lockstep"), "dataset:=" + dataset, "bridge.bind_port:=0",
-                    "replay.mode:=lockstep", "replay.terminal_topics:=[behavior]",
+                    "replay.mode:=lockstep",
                     "hw_dynamixel.latency_log:=" + dir.file("lockstep.csv")});
   const auto lock_code = lockstep.wait(300s);
   const std::string out = lockstep.output();

@@ -4,7 +4,8 @@
 // Reports:
 //   - per process: RSS at the start and the end of the measured part, and its slope (least squares
 //     over one sample a second, the first fifth of the run left out as warm-up), KiB/min;
-//   - per topic: samples published, and per reader received and lost (its SAMPLE_LOST count), from
+//   - per topic: samples published, and per reader received, lost (its SAMPLE_LOST count) and
+//     skipped (writer sequence numbers it never took, e.g. overwritten in its keep-last history), from
 //     the line every component logs when it stops (runtime: "samples: ...");
 //   - restarts (the launcher's "restart N of"), stalls (the stall detector's line), and the bus:
 //     timeouts, late answers, vanished servos, stale targets (hw_dynamixel's "bus totals").
@@ -64,7 +65,8 @@ double slope(const std::vector<std::pair<double, double>>& xy) {
 struct ReaderCount {
   std::string component;
   uint64_t received = 0;
-  uint64_t lost = 0;
+  uint64_t lost = 0;     // SAMPLE_LOST: given up by the writer
+  uint64_t skipped = 0;  // never taken (the runtime's sequence gaps), SAMPLE_LOST's included
 };
 
 struct TopicCounts {
@@ -78,7 +80,7 @@ std::map<std::string, TopicCounts> sample_counts(const std::string& output) {
   std::map<std::string, TopicCounts> topics;
   static const std::regex line_re(R"((\S+) \| \[\S+\] INFO  samples:([^\n]*))");
   static const std::regex published(R"(published (\S+)=(\d+))");
-  static const std::regex received(R"(received (\S+)=(\d+) lost=(\d+))");
+  static const std::regex received(R"(received (\S+)=(\d+) lost=(\d+) skipped=(\d+))");
   for (auto it = std::sregex_iterator(output.begin(), output.end(), line_re); it != std::sregex_iterator(); ++it) {
     const std::string component = (*it)[1].str();
     const std::string rest = (*it)[2].str();
@@ -88,7 +90,8 @@ std::map<std::string, TopicCounts> sample_counts(const std::string& output) {
       t.published += std::stoull((*p)[2].str());
     }
     for (auto r = std::sregex_iterator(rest.begin(), rest.end(), received); r != std::sregex_iterator(); ++r)
-      topics[(*r)[1].str()].readers.push_back({component, std::stoull((*r)[2].str()), std::stoull((*r)[3].str())});
+      topics[(*r)[1].str()].readers.push_back(
+          {component, std::stoull((*r)[2].str()), std::stoull((*r)[3].str()), std::stoull((*r)[4].str())});
   }
   return topics;
 }
@@ -175,19 +178,19 @@ int main(int argc, char** argv) {
     return it == order.end() ? order.size() : static_cast<size_t>(it - order.begin());
   };
   int lost_reliable = 0;
-  std::printf("\ntopic                        published  by            reader: received (lost)\n");
+  std::printf("\ntopic                        published  by            reader: received (lost, skipped)\n");
   for (const auto& [topic, t] : sample_counts(out)) {
     if (topic == "rt/diagnostics") continue;
     const bool reliable = pipeline.count(topic) > 0;
     std::printf("  %-26s %10llu  %-13s", topic.c_str(), static_cast<unsigned long long>(t.published), t.writer.c_str());
     for (const auto& r : t.readers) {
       // A reader that stopped before the writer may miss the writer's last samples (sim.yaml stops in
-      // reverse start order): only SAMPLE_LOST counts for it.
+      // reverse start order): only the samples it skipped over count for it.
       const bool outlived = exit_index(r.component) > exit_index(t.writer);
-      const bool lost = reliable && (r.lost > 0 || (outlived && r.received != t.published));
+      const bool lost = reliable && (r.lost > 0 || r.skipped > 0 || (outlived && r.received != t.published));
       lost_reliable += lost ? 1 : 0;
-      std::printf(" %s: %llu (%llu)%s", r.component.c_str(), static_cast<unsigned long long>(r.received),
-                  static_cast<unsigned long long>(r.lost), lost ? " LOST" : "");
+      std::printf(" %s: %llu (%llu, %llu)%s", r.component.c_str(), static_cast<unsigned long long>(r.received),
+                  static_cast<unsigned long long>(r.lost), static_cast<unsigned long long>(r.skipped), lost ? " LOST" : "");
     }
     std::printf("%s\n", reliable ? "" : "   [keep-last 1 / best effort: newest only]");
   }

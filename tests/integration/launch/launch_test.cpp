@@ -25,6 +25,7 @@ using namespace std::chrono_literals;
 using conbe::testing::bin;
 using conbe::testing::Process;
 using conbe::testing::started_pids;
+using conbe::testing::wait_until;
 using conbe::testing::TempDir;
 using ::testing::HasSubstr;
 
@@ -52,14 +53,6 @@ int count(const std::string& text, const std::string& what) {
   return n;
 }
 
-bool wait_until(const std::function<bool()>& condition, std::chrono::milliseconds timeout = 20s) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (std::chrono::steady_clock::now() < deadline) {
-    if (condition()) return true;
-    std::this_thread::sleep_for(20ms);
-  }
-  return condition();
-}
 
 class Launch : public ::testing::Test {
  protected:

@@ -14,9 +14,13 @@
 #include <unistd.h>
 
 #include <csignal>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <mutex>
+#include <regex>
 #include <thread>
+#include <vector>
 
 using namespace std::chrono_literals;
 using conbe::testing::bin;
@@ -127,4 +131,46 @@ TEST(NodeProcess, AComponentThatEndsSendsItsFinalDiagnostics) {
   EXPECT_EQ(code, 0) << talker.output();
   EXPECT_TRUE(heard) << "no final status with last_words=goodbye (" << talker_statuses.size() << " statuses of the talker)\n"
                      << talker.output();
+}
+
+// Issue 13: a reader whose thread is busy for longer than its history's depth (Pipeline: 32) loses
+// the oldest samples without Fast DDS counting them as lost; the runtime counts them from the
+// writer's sequence numbers ("skipped" in the samples line). The count equals the steps the listener
+// never heard: the talker numbers its steps 0, 1, 2..., one sample each.
+TEST(NodeProcess, SamplesAReaderNeverTookAreCountedAsSkipped) {
+  conbe::testing::TempDir dir;
+  const std::string hang = dir.file("hang");
+  Process talker({bin("conbe-test-talker"), "rate_hz:=100"});
+  Process listener({bin("conbe-test-listener"), "hang_file:=" + hang});
+  ASSERT_TRUE(listener.wait_for_output("heard step", 60s)) << listener.output();
+  std::ofstream(hang).put('x');
+  ASSERT_TRUE(listener.wait_for_output("hanging in a callback", 20s)) << listener.output();
+  std::this_thread::sleep_for(3s);  // 300 steps at 100 Hz, far more than 32 even on a loaded machine
+  std::filesystem::remove(hang);
+  auto steps_heard = [&listener] {
+    std::vector<uint64_t> steps;
+    static const std::regex heard(R"(heard step (\d+))");
+    const std::string out = listener.output();
+    for (auto it = std::sregex_iterator(out.begin(), out.end(), heard); it != std::sregex_iterator(); ++it)
+      steps.push_back(std::stoull((*it)[1].str()));
+    return steps;
+  };
+  const uint64_t at_hang = steps_heard().back();
+  ASSERT_TRUE(conbe::testing::wait_until([&] { return steps_heard().back() > at_hang + 40; }, 60s)) << listener.output();
+  listener.signal(SIGINT);
+  ASSERT_EQ(listener.wait(20s), 0) << listener.output();
+
+  const auto steps = steps_heard();
+  uint64_t never_heard = 0;
+  for (size_t i = 1; i < steps.size(); ++i) {
+    ASSERT_GT(steps[i], steps[i - 1]) << "steps out of order";
+    never_heard += steps[i] - steps[i - 1] - 1;
+  }
+  static const std::regex summary(R"(received \S*emotion=(\d+) lost=(\d+) skipped=(\d+))");
+  std::smatch m;
+  const std::string out = listener.output();
+  ASSERT_TRUE(std::regex_search(out, m, summary)) << out;
+  EXPECT_GT(never_heard, 0u) << "the hang lost nothing: the test proves nothing";
+  EXPECT_EQ(std::stoull(m[3].str()), never_heard) << out;
+  EXPECT_EQ(std::stoull(m[1].str()), steps.size()) << out;
 }

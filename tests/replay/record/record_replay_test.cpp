@@ -94,10 +94,9 @@ TEST(RecordReplay, Condition1RecordedWholeAndAKilledRecorderRecovered) {
   const conbe::testing::TempDir dir;
   conbe::testing::Process launch({conbe::testing::bin("conbe-launch"), kSource + "/bringup/sim.yaml", "--run-dir",
                                   dir.file("run"), "dataset:=" + kBuild + "/datasets/condition1", "bridge.bind_port:=0",
-                                  // The run ends once the chain's last stage has the last frame (not at motivation,
-                                  // where the launcher would stop cognition before the last emotions); no input
-                                  // given up by motion on a loaded machine: the recompute test needs every one.
-                                  "replay.terminal_topics:=[behavior]", "motion.input_wait_s:=5"});
+                                  // No input given up by motion on a loaded machine: the recompute test needs
+                                  // every one (sim.yaml ends the run once the last frame reached behavior).
+                                  "motion.input_wait_s:=5"});
   // The victim dies as a SIGKILL leaves it: mid-run, once some chunks are on disk.
   const auto deadline = std::chrono::steady_clock::now() + 300s;
   while (launch.running() && std::chrono::steady_clock::now() < deadline) {
@@ -266,7 +265,7 @@ TEST(RecordReplay, TheRobotRecomputesTheRecordedEmotionsBehaviorsAndJointTargets
   conbe::testing::Process launch({conbe::testing::bin("conbe-launch"), kSource + "/bringup/sim.yaml", "--run-dir",
                                   dir.file("run"), "bridge.bind_port:=0", "record:=true", "record.output:=" + recomputed,
                                   "record.topics:=[emotion, behavior, joint_targets/*, features/*]",
-                                  "replay.recording:=" + full, "replay.mode:=lockstep", "replay.terminal_topics:=[behavior]",
+                                  "replay.recording:=" + full, "replay.mode:=lockstep",
                                   "motion.input_wait_s:=5"});
   ASSERT_EQ(launch.wait(300s), 0) << launch.output();
   EXPECT_NE(launch.output().find("recorded messages published"), std::string::npos) << launch.output();

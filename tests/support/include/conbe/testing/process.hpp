@@ -6,6 +6,7 @@
 #include <sys/types.h>
 
 #include <chrono>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -53,5 +54,8 @@ class Process {
 
 /// conbe-launch's log: component name -> pid of its newest "started NAME (pid N)" line.
 [[nodiscard]] std::map<std::string, pid_t> started_pids(const std::string& launcher_output);
+
+/// Polls `condition` every 20 ms until it holds or `timeout` passed; returns whether it held.
+bool wait_until(const std::function<bool()>& condition, std::chrono::milliseconds timeout = std::chrono::seconds(20));
 
 }  // namespace conbe::testing
