@@ -79,10 +79,12 @@ components:
     restart: on-failure          # continues the stream's time from its state file (no stamp goes back)
     params: config/replay.yaml
     # Wait until the whole chain is connected before the first frame; keep the stream position.
-    # The run is done once the last frame reached behavior, the chain's last per-frame stage (at
-    # motivation, the launcher would stop cognition and emotion before the last frames' states).
+    # The run is done once motion has applied the last frame (motion/applied: the chain's last
+    # stage, one message per frame); in lockstep no frame runs ahead of motion either (at
+    # motivation, the launcher would stop cognition and emotion before the last frames' states, and
+    # a lockstep motion fell behind the window and lost inputs).
     # image/<camera> as conbe-camera's publish_image, 10 of 30 fps: the dashboard's and Foxglove's camera views.
-    overrides: ["graph_topics:=[dopamine, motivation, factors, emotion, behavior, joint_targets/arm, joint_targets/head]",
-                "terminal_topics:=[behavior]",
+    overrides: ["graph_topics:=[dopamine, motivation, factors, emotion, behavior, joint_targets/arm, joint_targets/head, motion/applied]",
+                "terminal_topics:=[motion/applied]",
                 "state_file:=${run_dir}/replay_position.yaml", "publish_image:=true", "image_every:=3"]
     on_exit: shutdown              # the end of the dataset ends the run

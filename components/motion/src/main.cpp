@@ -1,6 +1,8 @@
 // conbe-motion: the posture and head control of thesis §3.3 and the behaviors of Table 4.2.
 //   in:  behavior, emotion (Qos::State, latched), features/head, features/hand (Qos::Pipeline)
 //   out: joint_targets/arm (arm_joint1..7), joint_targets/head (head_yaw, head_pitch), Qos::Command
+//        motion/applied (Qos::Pipeline): one per hand frame once its behavior is applied, the end of
+//        the chain for lockstep replay (a frame may not run ahead of motion) and for latency
 // Targets are computed from the input stamps only (MotionController); each message is published as
 // soon as an input changes it, and republished at min_rate_hz otherwise (a wall-clock timer that only
 // decides when to resend, never what). Each carries the FrameRef of the newest input it was derived
@@ -62,6 +64,8 @@ struct MotionProcess {
   std::vector<double> head_torque;
   uint64_t published = 0;
   cm::InputOrder order;
+  conbe::rt::Publisher<conbe_msgs::msg::MotionApplied> applied_pub;
+  uint64_t applied_frames = 0;
 
   /// Hands an input to the InputOrder, applies what may go now.
   void offer(cm::InputSource source, const FrameRef& frame, cm::InputOrder::Apply apply) {
@@ -93,7 +97,10 @@ struct MotionProcess {
   /// hw_dynamixel refuses targets derived from frames older than its watchdog timeout, and a
   /// target the robot keeps while the ball stays put is not stale (issue 13: a restarted
   /// hw_dynamixel refused the latched arm targets' resends for seconds).
-  void after_input(const FrameRef& frame) {
+  struct Changed {
+    bool arm = false, head = false;
+  };
+  Changed after_input(const FrameRef& frame) {
     // A new emotion changes the speed limits alone: that is a change too.
     const bool arm_changed =
         !arm.has_frame || ctl.arm_position_rad() != arm.last_sent || ctl.arm_speed_rad_s() != arm.last_speed;
@@ -105,6 +112,17 @@ struct MotionProcess {
     head.has_frame = true;
     if (arm_changed) send_arm();
     if (head_changed) send_head();
+    return {arm_changed, head_changed};
+  }
+
+  /// The hand frame's last input (its behavior) is applied: say so, changed or not.
+  void applied(const FrameRef& frame, Changed changed) {
+    conbe_msgs::msg::MotionApplied m;
+    m.frame(frame);
+    m.arm_changed(changed.arm);
+    m.head_changed(changed.head);
+    m.step(applied_frames++);
+    applied_pub.publish(m);
   }
 
   /// Runs every period / 2: resends what has not been sent for (nearly) a period, so the idle rate is
@@ -137,7 +155,8 @@ int main(int argc, char** argv) {
         arm_torque, head_torque, 0,
         cm::InputOrder(cm::InputOrderConfig{node.params().get_bool("input_order"),
                                             std::chrono::nanoseconds(static_cast<int64_t>(node.params().get_double("input_wait_s") * 1e9)),
-                                            64})});
+                                            64}),
+        node.publisher<conbe_msgs::msg::MotionApplied>("motion/applied", conbe::rt::Qos::Pipeline)});
 
     auto stamp = [](const FrameRef& f) { return conbe::rt::to_seconds(f.header().stamp()); };
     auto status = [p, &node] {
@@ -150,7 +169,7 @@ int main(int argc, char** argv) {
     node.subscribe<BehaviorState>("behavior", conbe::rt::Qos::StateAll, [p, stamp, status](const BehaviorState& m) {
       p->offer(cm::InputSource::Behavior, m.frame(), [p, stamp, status, m] {
         p->ctl.on_behavior(cm::behavior_from_index(m.selected()), stamp(m.frame()));
-        p->after_input(m.frame());
+        p->applied(m.frame(), p->after_input(m.frame()));
         status();
       });
     });

@@ -446,6 +446,7 @@ int main(int argc, char** argv) {
         {"factors", [&](const std::string& t) { subscribe_terminal<conbe_msgs::msg::Factors>(node, t, r); }},
         {"emotion", [&](const std::string& t) { subscribe_terminal<conbe_msgs::msg::EmotionState>(node, t, r); }},
         {"behavior", [&](const std::string& t) { subscribe_terminal<conbe_msgs::msg::BehaviorState>(node, t, r); }},
+        {"applied", [&](const std::string& t) { subscribe_terminal<conbe_msgs::msg::MotionApplied>(node, t, r); }},
     };
     // --all plays the chain's topics itself: nothing to wait for, no frame comes out.
     for (const auto& topic : all ? std::vector<std::string>{} : p.get_strings("terminal_topics")) {
@@ -453,7 +454,7 @@ int main(int argc, char** argv) {
       const auto it = terminal_types.find(base);
       if (it == terminal_types.end())
         throw conbe::rt::ConfigError("parameter 'terminal_topics': '" + topic +
-                                     "' is not a topic that carries frames (motivation, dopamine, factors, emotion, behavior)");
+                                     "' is not a topic that carries frames (motivation, dopamine, factors, emotion, behavior, motion/applied)");
       it->second(topic);
       graph.push_back(topic);
       r->has_terminal = true;

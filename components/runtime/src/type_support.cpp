@@ -12,6 +12,7 @@
 #include <ImagePubSubTypes.h>
 #include <JointStatePubSubTypes.h>
 #include <JointTargetsPubSubTypes.h>
+#include <MotionAppliedPubSubTypes.h>
 #include <MotivationPubSubTypes.h>
 #include <NodeParametersPubSubTypes.h>
 #include <ParticipantEntitiesInfoPubSubTypes.h>
@@ -96,6 +97,7 @@ CONBE_DEFINE_TYPE(conbe_msgs::msg, Motivation, "conbe_msgs::msg::dds_::Motivatio
 CONBE_DEFINE_TYPE(conbe_msgs::msg, Factors, "conbe_msgs::msg::dds_::Factors_")
 CONBE_DEFINE_TYPE(conbe_msgs::msg, EmotionState, "conbe_msgs::msg::dds_::EmotionState_")
 CONBE_DEFINE_TYPE(conbe_msgs::msg, BehaviorState, "conbe_msgs::msg::dds_::BehaviorState_")
+CONBE_DEFINE_TYPE(conbe_msgs::msg, MotionApplied, "conbe_msgs::msg::dds_::MotionApplied_")
 CONBE_DEFINE_TYPE(conbe_msgs::msg, TransitionMatrix, "conbe_msgs::msg::dds_::TransitionMatrix_")
 CONBE_DEFINE_TYPE(conbe_msgs::msg, JointTargets, "conbe_msgs::msg::dds_::JointTargets_")
 CONBE_DEFINE_TYPE(conbe_msgs::msg, ServoStates, "conbe_msgs::msg::dds_::ServoStates_")
@@ -116,7 +118,7 @@ const std::vector<const TypeInfo*>& all_types() {
       &type_info<conbe_msgs::msg::ServoStates>(),     &type_info<sensor_msgs::msg::JointState>(),
       &type_info<sensor_msgs::msg::Image>(),          &type_info<diagnostic_msgs::msg::DiagnosticArray>(),
       &type_info<conbe_msgs::msg::SomMap>(),          &type_info<conbe_msgs::msg::NodeParameters>(),
-      &type_info<rmw_dds_common::msg::ParticipantEntitiesInfo>(),
+      &type_info<rmw_dds_common::msg::ParticipantEntitiesInfo>(), &type_info<conbe_msgs::msg::MotionApplied>(),
   };
   return types;
 }
@@ -167,6 +169,7 @@ void validate(const sensor_msgs::msg::Image& m) {
     throw std::invalid_argument("Image: data size is not step * height");
 }
 void validate(const diagnostic_msgs::msg::DiagnosticArray&) {}
+void validate(const conbe_msgs::msg::MotionApplied&) {}  // nothing unbounded
 void validate(const conbe_msgs::msg::SomMap& m) {
   check_size(m.class_names().size(), 16, "SomMap.class_names");
   check_size(m.labels().size(), 4096, "SomMap.labels");
@@ -231,6 +234,10 @@ std::string to_json(const conbe_msgs::msg::BehaviorState& m) {
               {"selected", m.selected()},
               {"emotion", m.emotion()},
               {"step", m.step()}}
+      .dump();
+}
+std::string to_json(const conbe_msgs::msg::MotionApplied& m) {
+  return json{{"frame", j(m.frame())}, {"arm_changed", m.arm_changed()}, {"head_changed", m.head_changed()}, {"step", m.step()}}
       .dump();
 }
 std::string to_json(const conbe_msgs::msg::TransitionMatrix& m) {

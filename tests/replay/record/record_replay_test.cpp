@@ -285,14 +285,10 @@ TEST(RecordReplay, TheRobotRecomputesTheRecordedEmotionsBehaviorsAndJointTargets
     std::cout << topic << ": " << b.size() << " recomputed, " << a.size() << " recorded (" << original.data.at(topic).size()
               << " with resends), " << same << " equal at the same index\n";
     EXPECT_GT(a.size(), 10u) << topic;
-    if (std::string(topic) == "/conbe/joint_targets/arm") {
-      EXPECT_EQ(b.size(), a.size()) << topic;
-      EXPECT_TRUE(a == b) << topic << ": " << same << " of " << a.size() << " equal";
-    } else {
-      // OPEN (issue 15): the head's recorded targets are a prefix of the recomputed ones, bit for bit,
-      // but the lockstep recompute has more at the end (149 and 174 against 123 in two runs).
-      EXPECT_GE(b.size(), a.size()) << topic;
-      EXPECT_EQ(same, a.size()) << topic << ": the recorded ones are not a prefix of the recomputed";
-    }
+    // Both: before motion closed the lockstep window (motion/applied), the recompute ran ahead of
+    // motion, whose readers lost 57-110 samples of each input, and the head's targets got a tail
+    // (149 and 174 against 123 recorded) and the arm's differed.
+    EXPECT_EQ(b.size(), a.size()) << topic;
+    EXPECT_TRUE(a == b) << topic << ": " << same << " of " << a.size() << " equal";
   }
 }

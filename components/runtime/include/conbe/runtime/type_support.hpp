@@ -15,6 +15,7 @@
 #include <Image.h>
 #include <JointState.h>
 #include <JointTargets.h>
+#include <MotionApplied.h>
 #include <Motivation.h>
 #include <NodeParameters.h>
 #include <ParticipantEntitiesInfo.h>
@@ -57,6 +58,7 @@ CONBE_DECLARE_TYPE(conbe_msgs::msg::Motivation)
 CONBE_DECLARE_TYPE(conbe_msgs::msg::Factors)
 CONBE_DECLARE_TYPE(conbe_msgs::msg::EmotionState)
 CONBE_DECLARE_TYPE(conbe_msgs::msg::BehaviorState)
+CONBE_DECLARE_TYPE(conbe_msgs::msg::MotionApplied)
 CONBE_DECLARE_TYPE(conbe_msgs::msg::TransitionMatrix)
 CONBE_DECLARE_TYPE(conbe_msgs::msg::JointTargets)
 CONBE_DECLARE_TYPE(conbe_msgs::msg::ServoStates)
