@@ -99,8 +99,7 @@ class Launch : public ::testing::Test {
     }
     ASSERT_TRUE(launch.wait_for_output("listener was killed by signal Killed: restart 1 of", 20s)) << launch.output();
     ASSERT_TRUE(wait_until([&] { return count(launch.output(), "started listener (pid") == 2; }, 20s)) << launch.output();
-    const std::string restarted = launch.output().substr(launch.output().rfind("started listener (pid "));
-    const std::string new_pid = restarted.substr(22, restarted.find(')') - 22);
+    const std::string new_pid = std::to_string(started_pids(launch.output()).at("listener"));
     EXPECT_TRUE(launch.wait_for_output("pid " + new_pid + " heard step", 30s))
         << "the restarted listener (pid " << new_pid << ") heard nothing\n" << launch.output();
     launch.stop(20s);
@@ -120,11 +119,13 @@ TEST_F(Launch, StartsInOrderAndStopsInReverseOrder) {
   ASSERT_TRUE(wait_until([&] { return count(read_file(events()), "start") == 3; })) << launch.output();
   launch.signal(SIGTERM);
   EXPECT_EQ(launch.wait(20s), 0) << launch.output();
-  const std::string log = read_file(events());
-  EXPECT_LT(log.find("start first"), log.find("start second"));
-  EXPECT_LT(log.find("start second"), log.find("start third"));
-  EXPECT_LT(log.find("stop third"), log.find("stop second"));
-  EXPECT_LT(log.find("stop second"), log.find("stop first"));
+  // The events in the order they were written: every one present, each once.
+  std::vector<std::string> order;
+  std::istringstream lines(read_file(events()));
+  for (std::string line; std::getline(lines, line);) order.push_back(line);
+  using ::testing::StartsWith;  // "start NAME PID"
+  EXPECT_THAT(order, ::testing::ElementsAre(StartsWith("start first "), StartsWith("start second "),
+                                            StartsWith("start third "), "stop third", "stop second", "stop first"));
   EXPECT_THAT(launch.output(), HasSubstr("second | args:"));  // output is prefixed with the component's name
 }
 
