@@ -3,6 +3,7 @@
 
 #include "conbe/runtime/command_line.hpp"
 #include "conbe/runtime/sequence_gaps.hpp"
+#include "dds_handoff.hpp"
 #include "conbe/runtime/time.hpp"
 #include "cdr_conversion.hpp"
 #include "dds_entities.hpp"
@@ -212,8 +213,13 @@ class Executor {
 
 class ReaderListener : public dds::DataReaderListener {
  public:
-  ReaderListener(std::function<void(size_t)> on_ready, size_t source) : on_ready_(std::move(on_ready)), source_(source) {}
-  void on_data_available(dds::DataReader*) override { on_ready_(source_); }
+  ReaderListener(std::function<void(size_t)> on_ready, size_t source) : on_ready_(std::move(on_ready)), source_(source) {
+    handed_to_dds(this);
+  }
+  void on_data_available(dds::DataReader*) override {
+    called_by_dds(this);
+    on_ready_(source_);
+  }
 
  private:
   std::function<void(size_t)> on_ready_;
@@ -238,7 +244,9 @@ SequenceGaps::WriterId writer_id(const eprosima::fastrtps::rtps::GUID_t& guid) {
 
 class DiscoveryListener : public dds::DomainParticipantListener {
  public:
+  DiscoveryListener() { handed_to_dds(this); }
   void on_participant_discovery(dds::DomainParticipant*, eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+    called_by_dds(this);
     using Status = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
     const std::string prefix = guid_prefix(info.info.m_guid);
     std::lock_guard lock(mutex_);
@@ -259,6 +267,7 @@ class DiscoveryListener : public dds::DomainParticipantListener {
     cv_.notify_all();
   }
   void on_subscriber_discovery(dds::DomainParticipant*, eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override {
+    called_by_dds(this);
     using Status = eprosima::fastrtps::rtps::ReaderDiscoveryInfo;
     const auto& q = info.info.m_qos;
     record(info.status == Status::REMOVED_READER, false, info.info.guid(), info.info.topicName().to_string(),
@@ -266,6 +275,7 @@ class DiscoveryListener : public dds::DomainParticipantListener {
            q.m_durability.kind == dds::TRANSIENT_LOCAL_DURABILITY_QOS);
   }
   void on_publisher_discovery(dds::DomainParticipant*, eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override {
+    called_by_dds(this);
     using Status = eprosima::fastrtps::rtps::WriterDiscoveryInfo;
     const auto& q = info.info.m_qos;
     record(info.status == Status::REMOVED_WRITER, true, info.info.guid(), info.info.topicName().to_string(),
@@ -388,8 +398,9 @@ class DiscoveryListener : public dds::DomainParticipantListener {
 /// so endpoints() names each endpoint's ROS node even before spin() runs.
 class GraphInfoListener : public dds::DataReaderListener {
  public:
-  explicit GraphInfoListener(DiscoveryListener& discovery) : discovery_(discovery) {}
+  explicit GraphInfoListener(DiscoveryListener& discovery) : discovery_(discovery) { handed_to_dds(this); }
   void on_data_available(dds::DataReader* reader) override {
+    called_by_dds(this);
     rmw_dds_common::msg::ParticipantEntitiesInfo info;
     dds::SampleInfo sample;
     while (reader->take_next_sample(&info, &sample) == ReturnCode_t::RETCODE_OK)
