@@ -25,7 +25,7 @@ for (const s of ["SIGINT", "SIGTERM"]) process.on(s, () => process.exit(1));
 
 function start(executable, args, logFile) {
   const out = fs.openSync(logFile, "w");
-  const child = spawn(`${binDir}/${executable}`, args, { stdio: ["ignore", out, out], detached: true });
+  const child = spawn(path.isAbsolute(executable) ? executable : `${binDir}/${executable}`, args, { stdio: ["ignore", out, out], detached: true });
   child.exited = new Promise((resolve) => child.on("exit", (code, signal) => resolve(code ?? 128 + (os.constants.signals[signal] ?? 0))));
   child.log = logFile;
   children.push(child);
@@ -54,10 +54,12 @@ async function startRobot(dir, overrides = []) {
   return { launch, port, runDir };
 }
 
-/// A conbe-bridge of its own (as on a monitoring host, bringup/monitor.yaml) on a free port.
-async function startBridge(dir, overrides = []) {
+/// A conbe-bridge of its own (as on a monitoring host, bringup/monitor.yaml) on a free port;
+/// `executable`: another build's (benchmarks compare two).
+async function startBridge(dir, overrides = [], executable = "conbe-bridge") {
+  fs.mkdirSync(dir, { recursive: true });
   const portFile = path.join(dir, "own_bridge_port");
-  const bridge = start("conbe-bridge", ["bind_port:=0", `port_file:=${portFile}`, ...overrides], path.join(dir, "own_bridge.log"));
+  const bridge = start(executable, ["bind_port:=0", `port_file:=${portFile}`, ...overrides], path.join(dir, "own_bridge.log"));
   const port = await waitFor("the bridge's port file", () => fs.existsSync(portFile) && Number(fs.readFileSync(portFile, "utf8")));
   return { bridge, port };
 }
