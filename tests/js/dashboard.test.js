@@ -81,13 +81,16 @@ async function main() {
     const palm = await page.evaluate(() => window.conbeDashboard.armPalm());
     assert.ok(palm && palm.every(Number.isFinite), `the palm from joint_states: ${palm}`);
     const statuses = await page.evaluate(() => window.conbeDashboard.statuses());
+    // Reported, not asserted (they depend on the machine's load): messages the bridge dropped for this
+    // page (its queue overflowed) and those it decimated (latest-only subscriptions), in all.
+    const inAll = (id) => Math.max(0, ...statuses.filter((s) => s.id === id).map((s) => Number(/([0-9]+) in all/.exec(s.message)?.[1] ?? 0)));
 
     const shot = path.join(r.buildDir, "test-artifacts", "dashboard.png");
     fs.mkdirSync(path.dirname(shot), { recursive: true });
     await page.screenshot({ path: shot, fullPage: true });
     console.log(`expressed ${shown} (frame ${last.frame.seq}), ${points} plot points, ${health} components; ` +
       `maps marked ${JSON.stringify(marked)}; camera blobs ${JSON.stringify(blobs)}; bridge statuses to the page: ` +
-      `${JSON.stringify(statuses)}; screenshot ${shot}`);
+      `${JSON.stringify(statuses)}; dropped ${inAll("dropped")}, decimated ${inAll("decimated")} in all; screenshot ${shot}`);
     assert.deepEqual(errors, [], "the page logged errors");
   } finally {
     await browser.close();

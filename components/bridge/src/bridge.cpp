@@ -18,8 +18,10 @@ struct Bridge::Client {
   ClientQueue queue;
   std::map<uint32_t, uint32_t> subscriptions;  // subscription id -> channel id
   std::map<uint32_t, uint32_t> by_channel;     // channel id -> subscription id
+  std::set<uint32_t> latest_only;              // subscription ids whose newest frame alone may wait
   std::map<uint32_t, ClientChannel> advertised;  // the client's own channels (client_publish)
   uint64_t reported_drops = 0;
+  uint64_t reported_decimated = 0;
   uint64_t sent_data = 0;
   bool overflowed = false;  // its control queue overflowed: close it
 };
@@ -156,8 +158,17 @@ void Bridge::subscribe(Client& c, const json& msg) {
       status(c, 2, "subscribe: already subscribed to channel " + std::to_string(channel) + " (" + ch->topic + ")");
       continue;
     }
+    // Latest-only (client_queue.hpp): images always (a view shows the newest frame, and they are
+    // the bytes that would push everything else out of a slow client's queue); any other channel
+    // when the client asks so ("latestOnly": true, conbe's extension of subscribe).
+    const auto latest = s.find("latestOnly");
+    if (latest != s.end() && !latest->is_boolean()) {
+      status(c, 2, "subscribe: \"latestOnly\" must be a boolean");
+      continue;
+    }
     c.subscriptions[sub] = channel;
     c.by_channel[channel] = sub;
+    if (ch->schema_name == "sensor_msgs/msg/Image" || (latest != s.end() && latest->get<bool>())) c.latest_only.insert(sub);
     // A latched topic's last sample at once, as a DDS late joiner gets it.
     if (const auto it = latched_.find(channel); it != latched_.end()) {
       const auto stamp = ch->stamp != StampField::None ? read_stamp_ns(*it->second) : std::nullopt;
@@ -179,6 +190,7 @@ void Bridge::unsubscribe(Client& c, const json& msg) {
       continue;
     }
     c.by_channel.erase(it->second);
+    c.latest_only.erase(it->first);
     c.subscriptions.erase(it);
   }
 }
@@ -295,6 +307,7 @@ ChannelTable::Update Bridge::on_graph(const std::vector<PublishedTopic>& topics)
       for (uint32_t ch : update.removed) {
         if (const auto it = c->by_channel.find(ch); it != c->by_channel.end()) {
           c->subscriptions.erase(it->second);
+          c->latest_only.erase(it->second);
           c->by_channel.erase(it);
         }
       }
@@ -339,7 +352,10 @@ void Bridge::on_sample(uint32_t channel_id, std::vector<uint8_t> sample, int64_t
   else if (stamp) log_time = *stamp;
   for (auto& [id, c] : clients_) {
     const auto it = c->by_channel.find(channel_id);
-    if (it != c->by_channel.end()) c->queue.push_data(message_data_head(it->second, log_time), shared, received_ns);
+    if (it == c->by_channel.end()) continue;
+    const bool latest = c->latest_only.count(it->second) > 0;
+    c->queue.push_data(message_data_head(it->second, log_time), shared, received_ns,
+                       latest ? std::optional<uint32_t>(it->second) : std::nullopt);
   }
 }
 
@@ -362,6 +378,16 @@ void Bridge::report_drops() {
                " messages dropped since the last report, " + std::to_string(dropped) + " in all (oldest first)",
            "dropped");
     c->reported_drops = dropped;
+  }
+  // Decimation is no loss (the client asked for the newest only): an info, not a warning.
+  for (auto& [id, c] : clients_) {
+    const uint64_t decimated = c->queue.decimated();
+    if (decimated == c->reported_decimated) continue;
+    status(*c, 0,
+           "latest-only subscriptions: " + std::to_string(decimated - c->reported_decimated) +
+               " older messages replaced by newer ones since the last report, " + std::to_string(decimated) + " in all",
+           "decimated");
+    c->reported_decimated = decimated;
   }
 }
 
@@ -389,7 +415,7 @@ std::optional<ClientStats> Bridge::stats(ClientId client) const {
   const auto it = clients_.find(client);
   if (it == clients_.end()) return std::nullopt;
   const Client& c = *it->second;
-  return ClientStats{c.sent_data, c.queue.dropped(), c.queue.data_messages(), c.subscriptions.size()};
+  return ClientStats{c.sent_data, c.queue.dropped(), c.queue.data_messages(), c.subscriptions.size(), c.queue.decimated()};
 }
 
 size_t Bridge::clients() const {

@@ -330,3 +330,59 @@ TEST(Bridge, GetParametersAllOrByNameWithTheRequestId) {
   ASSERT_EQ(values[1]["parameters"].size(), 1u);
   EXPECT_EQ(values[1]["parameters"][0]["value"], 0.5);
 }
+
+TEST(Bridge, LatestOnlySubscriptionKeepsTheNewestWaitingFrame_DecimationCountedApartFromDrops) {
+  cb::BridgeOptions options;
+  options.queue.data_messages = 4;
+  cb::Bridge b(options, &lookup);
+  b.on_graph({kEmotion, kKeyValue});
+  const auto c = b.connect();
+  drain(b, c);
+  // Channel 1 (emotion) newest only, channel 2 (kv) every frame.
+  b.on_text(c, json{{"op", "subscribe"},
+                    {"subscriptions", {{{"id", 1}, {"channelId", 1}, {"latestOnly", true}}, {{"id", 2}, {"channelId", 2}}}}}.dump());
+  drain(b, c);
+  for (int i = 0; i < 50; ++i) b.on_sample(1, sample(10 + i, 1));
+  b.on_sample(2, sample(70, 2));
+  b.on_sample(2, sample(71, 2));
+  b.on_sample(1, sample(80, 1));
+  const auto stats = b.stats(c);
+  EXPECT_EQ(stats->dropped, 0u);
+  EXPECT_EQ(stats->decimated, 50u);
+  b.report_drops();
+  const auto d = drain(b, c);
+  // The kv frames in order, then the newest emotion (moved behind them: time order kept).
+  ASSERT_EQ(d.data.size(), 3u);
+  EXPECT_EQ(sub_id_of(d.data[0]), 2u);
+  EXPECT_EQ(sub_id_of(d.data[1]), 2u);
+  EXPECT_EQ(sub_id_of(d.data[2]), 1u);
+  EXPECT_EQ(log_time_of(d.data[2]), 80'000'000'000ull);
+  const auto statuses = of_op(d, "status");
+  ASSERT_EQ(statuses.size(), 1u);
+  EXPECT_EQ(statuses[0]["level"], 0);
+  EXPECT_EQ(statuses[0]["id"], "decimated");
+  EXPECT_NE(statuses[0]["message"].get<std::string>().find("50"), std::string::npos);
+  // Once sent, the next frame waits again (no decimation). A full queue still drops its oldest frames,
+  // the latest-only one among them: that is loss.
+  b.on_sample(1, sample(81, 1));
+  for (int i = 0; i < 6; ++i) b.on_sample(2, sample(90 + i, 2));
+  EXPECT_EQ(b.stats(c)->decimated, 50u);
+  EXPECT_EQ(b.stats(c)->dropped, 3u);
+  const auto e = drain(b, c);
+  ASSERT_EQ(e.data.size(), 4u);
+  for (const auto& f : e.data) EXPECT_EQ(sub_id_of(f), 2u);
+  EXPECT_EQ(static_cast<uint8_t>(e.data.back()[13 + 4]), 95) << "the newest kv frame (its stamp's low byte) last";
+}
+
+TEST(Bridge, LatestOnlyMustBeABoolean) {
+  cb::Bridge b({}, &lookup);
+  b.on_graph({kEmotion});
+  const auto c = b.connect();
+  drain(b, c);
+  b.on_text(c, json{{"op", "subscribe"}, {"subscriptions", {{{"id", 1}, {"channelId", 1}, {"latestOnly", "yes"}}}}}.dump());
+  const auto statuses = of_op(drain(b, c), "status");
+  ASSERT_EQ(statuses.size(), 1u);
+  EXPECT_NE(statuses[0]["message"].get<std::string>().find("latestOnly"), std::string::npos);
+  b.on_sample(1, sample(10));
+  EXPECT_TRUE(drain(b, c).data.empty()) << "not subscribed";
+}

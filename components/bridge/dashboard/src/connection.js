@@ -5,8 +5,11 @@ import { parse } from "@foxglove/rosmsg";
 import { MessageReader } from "@foxglove/rosmsg2-serialization";
 
 export class Connection {
-  /// wants(topic, schemaName): false, true (decode each message) or "lazy" (onMessage gets a function
-  /// that decodes: for images, decoded only when drawn); onMessage(topic, message, logTimeNs, schemaName);
+  /// wants(topic, schemaName): false, true (decode each message), "lazy" (onMessage gets a function
+  /// that decodes: decoded only when drawn), "decimated" (decoded, and subscribed latest-only: the
+  /// bridge keeps only the newest message of it waiting for this page, so a page slower than the robot
+  /// gets the newest state, not a backlog) or "latest" (both lazy and latest-only);
+  /// onMessage(topic, message, logTimeNs, schemaName);
   /// onState(text, ok)
   /// onParameters(list of { name, value }): the answer to getParameters, asked on every connection
   /// for `parameterNames`.
@@ -42,11 +45,12 @@ export class Connection {
       for (const c of msg.channels) {
         const want = c.encoding === "cdr" && c.schemaEncoding === "ros2msg" && this.wants(c.topic, c.schemaName);
         if (!want) continue;
-        this.channels.set(c.id, { topic: c.topic, schemaName: c.schemaName, lazy: want === "lazy",
+        this.channels.set(c.id, { topic: c.topic, schemaName: c.schemaName, lazy: want === "lazy" || want === "latest",
           reader: new MessageReader(parse(c.schema, { ros2: true })) });
         const id = this.nextSubscription++;
         this.subscriptions.set(id, c.id);
-        subscribe.push({ id, channelId: c.id });
+        const latestOnly = want === "latest" || want === "decimated";
+        subscribe.push(latestOnly ? { id, channelId: c.id, latestOnly } : { id, channelId: c.id });
       }
       if (subscribe.length) this.ws.send(JSON.stringify({ op: "subscribe", subscriptions: subscribe }));
     } else if (msg.op === "unadvertise") {

@@ -93,9 +93,21 @@ function featuresOf(topic, image) {
   return list.find((f) => f.logTime === stampNs)?.decode() ?? null;
 }
 
+// One message per frame whose every message the page would use if it had the time (the plot's
+// points, the timelines' entries), but whose newest is enough when it has not: decimated by the
+// bridge when the page falls behind (latest-only), decoded as they come.
+const kPerFrame = new Set(["/conbe/dopamine", "/conbe/motivation", "/conbe/emotion", "/conbe/behavior"]);
+
 function wants(topic, schemaName) {
   // Decoded only when drawn (at most kFps times a second): images, the newest-only topics, features.
-  if (schemaName === "sensor_msgs/msg/Image" || topic in latest || topic in kFeaturesTopics) return "lazy";
+  // Images, the newest-only and the per-frame topics are decimated by the bridge when this page falls
+  // behind (latest-only subscriptions: only their newest message waits there), so at 10x the page
+  // shows the newest state instead of a backlog, and its queue there never overflows with them.
+  // Features stay whole (an image is paired with the features of its own frame), and so do
+  // /diagnostics (each message is one component's) and the latched maps.
+  if (schemaName === "sensor_msgs/msg/Image" || topic in latest) return "latest";
+  if (topic in kFeaturesTopics) return "lazy";
+  if (kPerFrame.has(topic)) return "decimated";
   return topic in handlers;
 }
 

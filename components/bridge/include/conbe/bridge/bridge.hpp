@@ -13,6 +13,9 @@
 //     without one, the newest frame time seen), and time messages as frame stamps advance;
 //   - on subscribe to a latched channel, its last sample at once;
 //   - a status (level 1, id "dropped") when its queue dropped frames since the last report;
+//   - on a latest-only subscription (images, or "latestOnly": true in the subscribe request), only
+//     the newest frame waits in its queue; replaced ones are counted and reported (level 0, id
+//     "decimated");
 //   - a status (level 2) for every request it got wrong, never a crash; the connection is closed
 //     only when it does not read its answers (control queue over its limit).
 
@@ -53,6 +56,7 @@ struct ClientStats {
   uint64_t dropped = 0;     // data frames its queue dropped
   size_t queued = 0;
   size_t subscriptions = 0;
+  uint64_t decimated = 0;   // data frames of latest-only subscriptions replaced by newer ones
 };
 
 class Bridge {
@@ -83,7 +87,7 @@ class Bridge {
   /// The next message for `client`'s socket, if any.
   [[nodiscard]] std::optional<Outgoing> next(ClientId client);
 
-  /// Queues a status to each client whose queue dropped frames since the last call.
+  /// Queues a status to each client whose queue dropped (or decimated) frames since the last call.
   void report_drops();
 
   /// Declared parameters of a component, replacing what it declared before.

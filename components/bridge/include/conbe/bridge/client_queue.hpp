@@ -8,12 +8,19 @@
 // answers could pile them up, so their bound is a limit: past it the bridge closes that connection.
 // Of the time messages only the newest is kept, and it goes first.
 //
+// A latest-only subscription (images; any other a client asks so for: a view that shows only the
+// newest message) has at most one data frame waiting: a newer sample replaces it, at the back of
+// the queue (time order kept). That is decimation, counted apart from drops: a client that shows
+// the newest state at its own pace is not losing anything it wanted, and the frames it does want
+// whole are not pushed out by frames it would have skipped.
+//
 // A message data frame is its own 13-byte header and the sample's CDR, which every client it goes
 // to shares (held once, whatever the number of clients; the socket side frames it for each).
 
 #include <cstddef>
 #include <cstdint>
 #include <deque>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -48,14 +55,17 @@ class ClientQueue {
   /// Returns false when the control queue is over its limit (the caller closes the connection).
   bool push_control(std::string json);
   /// A binary data frame (`head` then the shared `tail`); drops the oldest data frames while the
-  /// queue is over either bound.
-  void push_data(std::string head, SharedBytes tail = nullptr, int64_t received_ns = 0);
+  /// queue is over either bound. With `latest_of` (a latest-only subscription's id), the frame of
+  /// that subscription still waiting is replaced (decimated) instead.
+  void push_data(std::string head, SharedBytes tail = nullptr, int64_t received_ns = 0,
+                 std::optional<uint32_t> latest_of = std::nullopt);
   /// A binary time frame; replaces one not sent yet.
   void push_time(std::string frame);
   /// The newest time first, then control and data in the order they came.
   [[nodiscard]] std::optional<Outgoing> pop();
 
   [[nodiscard]] uint64_t dropped() const { return dropped_; }
+  [[nodiscard]] uint64_t decimated() const { return decimated_; }
   [[nodiscard]] size_t data_messages() const { return data_count_; }
   [[nodiscard]] size_t data_bytes() const { return data_bytes_; }
   [[nodiscard]] bool empty() const { return items_.empty() && !time_; }
@@ -64,8 +74,11 @@ class ClientQueue {
   struct Item {
     bool control = false;
     Outgoing out;
+    std::optional<uint32_t> latest_of;
   };
   void drop_oldest_data();
+  /// Takes a data item out of the counts (sent, dropped or replaced).
+  void forget(const Item& item);
 
   QueueLimits limits_;
   std::deque<Item> items_;
@@ -74,6 +87,8 @@ class ClientQueue {
   size_t data_count_ = 0;
   size_t data_bytes_ = 0;
   uint64_t dropped_ = 0;
+  uint64_t decimated_ = 0;
+  std::map<uint32_t, size_t> latest_waiting_;  // latest-only subscription -> its frames queued (0 or 1)
 };
 
 }  // namespace conbe::bridge
