@@ -4,11 +4,15 @@
 // channels, subscribes to EmotionState, JointState and
 // Features, decodes them with the advertised ros2msg schemas, and each decoded message equals what
 // `conbe-monitor echo --json` printed for the same frame (same seq; JointState: same stamp);
-// getParameters answers every component's declared parameters; both bridges are on /diagnostics.
+// getParameters answers every component's declared parameters; both bridges are on /diagnostics; the
+// Foxglove layout (bringup/foxglove/conbe.json) names only advertised topics and their fields.
 // When the robot stops, its channels are unadvertised.
 // Run by ctest: with_test_domain node bridge_client.test.js BIN_DIR SOURCE_DIR BUILD_DIR
 "use strict";
 const assert = require("node:assert/strict");
+const path = require("node:path");
+const { parse } = require("@foxglove/rosmsg");
+const { layoutReferences } = require("./foxglove_layout.js");
 const r = require("./robot_run.js");
 
 const kTopics = {
@@ -58,6 +62,20 @@ async function main() {
   for (const t of ["/conbe/dopamine", "/conbe/motivation", "/conbe/behavior", "/conbe/joint_targets/arm", "/conbe/servo_states", "/diagnostics"])
     assert.ok(topics.has(t), `${t} advertised (have ${[...topics].join(", ")})`);
   for (const c of client.channels.values()) assert.ok(c.schema.length > 0 && c.schemaEncoding === "ros2msg", c.topic);
+
+  // The Foxglove layout (bringup/foxglove/conbe.json): every panel the tree places is configured, and
+  // every topic a panel names is one the robot advertises, with the message field the panel reads.
+  const layout = layoutReferences(path.join(r.sourceDir, "bringup/foxglove/conbe.json"));
+  for (const p of layout.panels) assert.ok(layout.configured.includes(p), `the layout places ${p}, which it does not configure`);
+  assert.ok(layout.refs.some((ref) => ref.topic === "/conbe/image/head"), "the layout has a head camera panel");
+  const channelOf = (topic) => [...client.channels.values()].find((c) => c.topic === topic);
+  await r.waitFor("every topic the layout names advertised", () => layout.refs.every((ref) => channelOf(ref.topic)), 60000)
+    .catch(() => assert.fail(`the layout names topics the robot does not advertise: ${[...new Set(layout.refs.filter((ref) => !channelOf(ref.topic)).map((ref) => `${ref.topic} (${ref.panel})`))].join(", ")}`));
+  for (const ref of layout.refs.filter((x) => x.field)) {
+    const fields = parse(channelOf(ref.topic).schema, { ros2: true })[0].definitions.map((d) => d.name);
+    assert.ok(fields.includes(ref.field), `${ref.panel}: ${ref.topic} has no field ${ref.field} (has ${fields.join(", ")})`);
+  }
+  console.log(`layout: ${layout.panels.length} panels, ${new Set(layout.refs.map((x) => x.topic)).size} topics, all advertised`);
 
   // Every component's declared parameters, read-only (the runtime publishes them latched on
   // `parameters`): the values they run with, from bringup/config and sim.yaml's overrides.
