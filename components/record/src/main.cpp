@@ -48,6 +48,22 @@ std::string offered_qos(const conbe::rt::EndpointInfo& e) {
          "  avoid_ros_namespace_conventions: false\n";
 }
 
+/// The QoS that matches every publisher of `dds_topic` seen so far and gets what it offers: a
+/// latched topic (every publisher transient local: SOM maps, parameters) is read transient local,
+/// keeping every publisher's latched sample (StateAll), so what was published before the recorder
+/// started is recorded too; a reliable one reliably; best effort if any publisher is (a reader
+/// asking for more than a writer offers does not match it).
+conbe::rt::Qos reader_qos(const std::vector<conbe::rt::EndpointInfo>& endpoints, const std::string& dds_topic) {
+  bool reliable = true, transient_local = true;
+  for (const auto& e : endpoints) {
+    if (!e.is_publisher || e.topic != dds_topic) continue;
+    reliable = reliable && e.reliable;
+    transient_local = transient_local && e.transient_local;
+  }
+  if (!reliable) return conbe::rt::Qos::Sensor;
+  return transient_local ? conbe::rt::Qos::StateAll : conbe::rt::Qos::Pipeline;
+}
+
 std::string megabytes(uint64_t bytes) {
   char b[32];
   std::snprintf(b, sizeof b, "%.1f MB", static_cast<double>(bytes) / 1e6);
@@ -89,7 +105,8 @@ struct Recorder {
   std::string output;
 
   void discover() {
-    for (const auto& e : node->endpoints()) {
+    const auto endpoints = node->endpoints();
+    for (const auto& e : endpoints) {
       if (!e.is_publisher || subscribed.count(e.topic)) continue;
       const std::string topic = conbe::record::ros_topic_of(e.topic);
       if (topic.empty() || !filter.matches(topic)) continue;
@@ -103,7 +120,7 @@ struct Recorder {
       const uint16_t channel = recording->add_channel(topic, schema->ros_name, schema->text, {{"offered_qos_profiles", offered_qos(e)}});
       const bool stamped = conbe::record::starts_with_stamp(schema->ros_name, schema->text);
       auto* rec = recording.get();
-      node->subscribe_raw(e.topic, e.type_name, e.reliable ? conbe::rt::Qos::Pipeline : conbe::rt::Qos::Sensor,
+      node->subscribe_raw(e.topic, e.type_name, reader_qos(endpoints, e.topic),
                           [rec, channel, stamped](const conbe::rt::RawMessage& m) {
                             const uint64_t log_ns = now_ns();  // receive time: MCAP's log_time
                             const auto stamp = stamped ? conbe::record::leading_stamp_ns(m.cdr) : std::nullopt;

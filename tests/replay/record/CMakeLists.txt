@@ -16,4 +16,16 @@ if(TARGET conbe-record AND TARGET conbe-mcap AND TARGET conbe-replay)
   conbe_test_needs(record_replay_tests conbe-record conbe-mcap conbe-launch conbe-dxl-sim conbe-hw-dynamixel conbe-eyes
                    conbe-motion conbe-behavior conbe-emotion conbe-cognition conbe-motivation conbe-dopamine conbe-replay
                    datasets)
+
+  # A recorder started after the robot still records its latched topics (SOM maps, parameters).
+  add_executable(record_latched_tests record_latched_test.cpp)
+  target_link_libraries(record_latched_tests PRIVATE conbe_mcap conbe_runtime conbe_test_support GTest::gtest_main)
+  set_target_properties(record_latched_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  target_compile_definitions(record_latched_tests PRIVATE
+    CONBE_BIN_DIR="${CMAKE_BINARY_DIR}/bin" CONBE_SOURCE_DIR="${CMAKE_SOURCE_DIR}" CONBE_BUILD_DIR="${CMAKE_BINARY_DIR}")
+  add_test(NAME RecordLatched.ARecorderStartedAfterTheRobotRecordsItsMapsAndParameters COMMAND record_latched_tests)
+  set_tests_properties(RecordLatched.ARecorderStartedAfterTheRobotRecordsItsMapsAndParameters PROPERTIES LABELS replay TIMEOUT 400)
+  conbe_test_needs(record_latched_tests conbe-record conbe-mcap conbe-launch conbe-dxl-sim conbe-hw-dynamixel conbe-eyes
+                   conbe-motion conbe-behavior conbe-emotion conbe-cognition conbe-motivation conbe-dopamine conbe-replay
+                   conbe-bridge conbe-stall-detector datasets)
 endif()
