@@ -5,6 +5,7 @@
 #include <websocketpp/config/asio_no_tls.hpp>
 #include <websocketpp/server.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <filesystem>
@@ -143,7 +144,7 @@ class WsServer::Impl {
     const ClientId id = hooks_.connect();
     clients_[h] = id;
     open_clients_ = clients_.size();
-    flush_one(h, id);
+    if (!flush_one(h, id)) retry_soon();
   }
 
   void closed(Handle h) {
@@ -166,7 +167,7 @@ class WsServer::Impl {
       server_.close(h, websocketpp::close::status::policy_violation, "answers not read (control queue full)", ec);
       return;
     }
-    flush_one(h, it->second);
+    if (!flush_one(h, it->second)) retry_soon();
   }
 
   void http(Handle h) {
@@ -190,14 +191,16 @@ class WsServer::Impl {
     con->set_body(body.str());
   }
 
-  /// Hands queued messages to the socket while its own buffer has room.
-  void flush_one(Handle h, ClientId id) {
+  /// Hands queued messages to the socket while its own buffer has room; false when it had no room
+  /// for all of them (the rest waits for the retry timer: the buffer drains without telling).
+  bool flush_one(Handle h, ClientId id) {
     std::error_code ec;
     auto con = server_.get_con_from_hdl(h, ec);
-    if (ec || con->get_state() != websocketpp::session::state::open) return;
-    while (con->get_buffered_amount() < options_.socket_buffer_bytes) {
+    if (ec || con->get_state() != websocketpp::session::state::open) return true;
+    for (;;) {
+      if (con->get_buffered_amount() >= options_.socket_buffer_bytes) return false;
       auto out = hooks_.next(id);
-      if (!out) break;
+      if (!out) return true;
       if (out->tail) {
         // Message data: framed here, head and the shared CDR in one buffer (the one copy of the
         // sample per client), as a prepared message that websocketpp writes as it is.
@@ -213,22 +216,44 @@ class WsServer::Impl {
       } else {
         ec = con->send(out->data, out->binary ? websocketpp::frame::opcode::binary : websocketpp::frame::opcode::text);
       }
-      if (ec) break;
+      if (ec) return true;  // the connection is closing: nothing waits for room
     }
   }
 
+  /// Every client's queue to its socket; a socket without room for all of it gets a retry soon.
   void flush() {
-    for (const auto& [h, id] : clients_) flush_one(h, id);
+    bool all = true;
+    for (const auto& [h, id] : clients_) all = flush_one(h, id) && all;
+    if (!all) retry_soon();
   }
 
-  /// Every 10 ms: what the sockets could not take before (their buffers drain without telling);
-  /// every second: the drop reports.
+  // The server thread's one timer: the drop reports every second and, only while a socket had no
+  // room for its client's queue, a retry every 10 ms (its buffer drains without telling). An idle
+  // 10 ms tick was a hundred wake-ups a second of the server thread for nothing.
+  static constexpr std::chrono::milliseconds kRetry{10};
+  static constexpr std::chrono::seconds kReport{1};
+
   void tick() {
-    timer_->expires_after(std::chrono::milliseconds(10));
+    const auto now = std::chrono::steady_clock::now();
+    if (now >= next_report_) {
+      hooks_.every_second();
+      next_report_ = now + kReport;
+    }
+    retry_pending_ = false;
+    arm(next_report_);
+    flush();  // may re-arm sooner
+  }
+
+  void retry_soon() {
+    if (retry_pending_) return;
+    retry_pending_ = true;
+    arm(std::min(next_report_, std::chrono::steady_clock::now() + kRetry));
+  }
+
+  void arm(std::chrono::steady_clock::time_point at) {
+    timer_->expires_at(at);  // cancels the wait before (its handler sees operation_aborted)
     timer_->async_wait([this](const std::error_code& ec) {
       if (ec || stopping_) return;
-      if (++ticks_ % 100 == 0) hooks_.every_second();
-      flush();
       tick();
     });
   }
@@ -241,7 +266,8 @@ class WsServer::Impl {
   std::set<Handle, std::owner_less<Handle>> admitted_;            // past the handshake check, until closed
   std::optional<asio::steady_timer> timer_;
   bool stopping_ = false;  // server thread only
-  uint64_t ticks_ = 0;
+  bool retry_pending_ = false;  // server thread only: the timer is armed for a retry
+  std::chrono::steady_clock::time_point next_report_ = std::chrono::steady_clock::now() + kReport;
   std::atomic<bool> wake_pending_{false};
   uint16_t port_ = 0;
   std::thread thread_;
