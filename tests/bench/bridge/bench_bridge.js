@@ -7,9 +7,10 @@
 // apart from DDS: from a sample's arrival in the bridge to its frame handed to the socket, as the
 // bridge reports it in its /diagnostics (forward_latency_p50_us, p99, max over its newest 8192 frames).
 // A second anchor, conbe-record of every topic (uncompressed): the cost of reading the whole graph.
-//   build/tests/with_test_domain node tests/bench/bridge/bench_bridge.js build/bin . build [--also OTHER_BIN_DIR]
+//   build/tests/with_test_domain node tests/bench/bridge/bench_bridge.js build/bin . build [--also OTHER_BIN_DIR] [--no-images]
 // --also runs a second bridge (OTHER_BIN_DIR/conbe-bridge, another build) with two clients of its own
 // in the same run, so two builds are compared under the same load (the machine is shared).
+// --no-images: the clients subscribe to every channel but the images (sensor_msgs/Image).
 // (NODE_PATH=build/js/node_modules, after ctest -R JsTools.NpmCi)
 "use strict";
 const fs = require("node:fs");
@@ -27,7 +28,7 @@ const pct = (a, p) => a[Math.min(a.length - 1, Math.floor(p * a.length))];
 
 /// A bridge with two clients subscribed to every channel once the robot's topics are advertised; the
 /// first client decodes features/hand (latency) and /diagnostics (the bridge's own numbers).
-async function benchBridge(bridge, port) {
+async function benchBridge(bridge, port, noImages) {
   const clients = [r.connect(port), r.connect(port)];
   await Promise.all(clients.map((c) => c.opened));
   const b = { bridge, clients, latencies: [], messages: 0, bytes: 0, measuring: false, diagnostics: null };
@@ -37,6 +38,7 @@ async function benchBridge(bridge, port) {
     b.channels = clients[0].channels.size;
     for (const [k, client] of clients.entries()) {
       for (const ch of client.channels.values()) {
+        if (noImages && ch.schemaName === "sensor_msgs/msg/Image") continue;
         const decoded = k === 0 && (ch.topic === "/conbe/features/hand" || ch.topic === "/diagnostics");
         const reader = decoded ? new MessageReader(parse(ch.schema, { ros2: true })) : null;
         const id = client.subscribe(ch.id);
@@ -77,12 +79,13 @@ function report(name, b, wall_s, cpu, rss) {
 
 async function main() {
   const also = process.argv.indexOf("--also") > 0 ? process.argv[process.argv.indexOf("--also") + 1] : null;
+  const noImages = process.argv.includes("--no-images");
   const dir = r.tmpDir("bench-bridge");
   const own = await r.startBridge(dir);
-  const benches = [["bridge", await benchBridge(own.bridge, own.port)]];
+  const benches = [["bridge", await benchBridge(own.bridge, own.port, noImages)]];
   if (also) {
     const other = await r.startBridge(path.join(dir, "also"), [], path.resolve(also, "conbe-bridge"));
-    benches.push([`bridge of ${also}`, await benchBridge(other.bridge, other.port)]);
+    benches.push([`bridge of ${also}`, await benchBridge(other.bridge, other.port, noImages)]);
   }
   const monitor = r.start("conbe-monitor", ["echo", "features/hand", "--json"], path.join(dir, "echo.jsonl"));
   // The second anchor: every topic read as bytes (images too), as the bridge does, and written to an
