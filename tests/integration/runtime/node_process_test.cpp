@@ -140,12 +140,14 @@ TEST(NodeProcess, AComponentThatEndsSendsItsFinalDiagnostics) {
 TEST(NodeProcess, SamplesAReaderNeverTookAreCountedAsSkipped) {
   conbe::testing::TempDir dir;
   const std::string hang = dir.file("hang");
-  Process talker({bin("conbe-test-talker"), "rate_hz:=100"});
+  // 500 Hz: over a 3 s hang about 1500 samples, far beyond what the reader's history (32) and
+  // Fast DDS's buffers on the way hold (at 100 Hz, 300 samples sometimes all arrived: 2 runs in 3).
+  Process talker({bin("conbe-test-talker"), "rate_hz:=500"});
   Process listener({bin("conbe-test-listener"), "hang_file:=" + hang});
   ASSERT_TRUE(listener.wait_for_output("heard step", 60s)) << listener.output();
   std::ofstream(hang).put('x');
   ASSERT_TRUE(listener.wait_for_output("hanging in a callback", 20s)) << listener.output();
-  std::this_thread::sleep_for(3s);  // 300 steps at 100 Hz, far more than 32 even on a loaded machine
+  std::this_thread::sleep_for(3s);
   std::filesystem::remove(hang);
   auto steps_heard = [&listener] {
     std::vector<uint64_t> steps;
