@@ -3,6 +3,9 @@
 add_library(conbe_hw_dynamixel STATIC
   src/protocol1.cpp
   src/protocol2.cpp
+  src/packet_codec.cpp
+  src/status_error2.cpp
+  src/control_table.cpp
   src/stream_scanner.cpp
   src/frame_parser.cpp
   src/error_bits.cpp

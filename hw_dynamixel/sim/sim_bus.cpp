@@ -1,6 +1,7 @@
 #include "sim_bus.hpp"
 
 #include "conbe/hw_dynamixel/error_bits.hpp"
+#include "conbe/hw_dynamixel/status_error2.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,27 +11,41 @@ namespace conbe::hw::sim {
 
 namespace {
 std::chrono::nanoseconds seconds(double s) { return std::chrono::nanoseconds(static_cast<long long>(s * 1e9)); }
+
+/// Every servo of a chain speaks its bus's protocol.
+Protocol chain_protocol(const std::vector<ServoConfig>& servos) {
+  if (servos.empty()) return Protocol::V1;
+  const Protocol p = servos.front().model->protocol();
+  for (const ServoConfig& c : servos)
+    if (c.model->protocol() != p)
+      throw std::invalid_argument("conbe-dxl-sim: " + std::string(c.model->name) + " (id " + std::to_string(c.id) +
+                                  ") does not speak the protocol of " + std::string(servos.front().model->name) +
+                                  ": one chain, one protocol");
+  return p;
+}
 }  // namespace
 
 SimBus::SimBus(std::vector<ServoConfig> servos, SimConfig config, SimClock::time_point start)
-    : config_(std::move(config)), rng_(config_.faults.seed), start_(start), last_step_(start), line_free_(start) {
+    : config_(std::move(config)), codec_(chain_protocol(servos)), parser_(codec_.format(), FrameKind::Instruction),
+      rng_(config_.faults.seed), start_(start), last_step_(start), line_free_(start) {
   for (const ServoConfig& c : servos) {
     SimServo s(c.id, *c.model, config_.physics);
+    const ControlTableLayout& l = s.layout();
     for (const auto& [id, number] : config_.model_number_overrides)
-      if (id == c.id) write_register(s.table(), reg::kModelNumber, number);
-    const std::optional<uint8_t> baud = baud_register_for(config_.baud_bps);
-    if (baud) s.table()[reg::kBaudRate.address] = *baud;
-    if (config_.return_delay) s.table()[reg::kReturnDelay.address] = *config_.return_delay;
-    if (config_.status_return_level) s.table()[reg::kStatusReturnLevel.address] = *config_.status_return_level;
+      if (id == c.id) write_register(s.table(), l.model_number, number);
+    const std::optional<uint8_t> baud = baud_register_for(codec_.protocol(), config_.baud_bps);
+    if (baud) s.table()[l.baud_rate.address] = *baud;
+    if (config_.return_delay) s.table()[l.return_delay.address] = *config_.return_delay;
+    if (config_.status_return_level) s.table()[l.status_return_level.address] = *config_.status_return_level;
     for (const auto& [id, rad] : config_.initial_rad) {
       if (id != c.id) continue;
       const uint16_t t = c.model->position_ticks(rad);
-      write_register(s.table(), reg::kGoalPosition, t);
+      write_register(s.table(), l.goal_position, t);
       // Start there: a step with torque off keeps the position, so set it through the goal and a
       // one-off settle.
-      s.table()[reg::kTorqueEnable.address] = 1;
+      s.table()[l.torque_enable.address] = 1;
       for (int i = 0; i < 200; ++i) s.step(0.05);
-      s.table()[reg::kTorqueEnable.address] = 0;
+      s.table()[l.torque_enable.address] = 0;
     }
     servos_.push_back(s);
     entries_.push_back(Entry{c, {}});
@@ -54,7 +69,13 @@ void SimBus::advance(SimClock::time_point now) {
       std::chrono::duration<double>(now - start_).count() >= config_.faults.overheat_at_s) {
     overheat_done_ = true;
     if (SimServo* s = find(static_cast<uint8_t>(config_.faults.overheat_id)))
-      s->set_temperature_c(s->table()[reg::kTemperatureLimit.address] + 10.0);
+      s->set_temperature_c(s->table()[s->layout().temperature_limit.address] + 10.0);
+  }
+  if (!hardware_error_done_ && config_.faults.hardware_error_id >= 0 &&
+      std::chrono::duration<double>(now - start_).count() >= config_.faults.hardware_error_at_s) {
+    hardware_error_done_ = true;
+    if (SimServo* s = find(static_cast<uint8_t>(config_.faults.hardware_error_id)))
+      s->inject_hardware_error(config_.faults.hardware_error_bits);
   }
   const double dt = std::chrono::duration<double>(now - last_step_).count();
   if (dt <= 0) return;
@@ -77,10 +98,10 @@ std::vector<Outgoing> SimBus::receive(std::span<const uint8_t> bytes, SimClock::
       // e-Manual's status error byte, bit 4), so the host's retry meets it. Its length on the line
       // is not known once the frame is broken: the shortest instruction's.
       ++checksum_errors_;
-      handle(frame, kStatusOverheadBytes, arrival, out, true);
+      handle(frame, codec_.instruction_overhead_bytes(), arrival, out, true);
       continue;
     }
-    handle(frame, frame.params.size() + kStatusOverheadBytes, arrival, out, false);
+    handle(frame, frame.params.size() + codec_.instruction_overhead_bytes(), arrival, out, false);
   }
   return out;
 }
@@ -94,27 +115,14 @@ void SimBus::handle(const Frame& frame, size_t wire_bytes, SimClock::time_point 
   line_free_ = end;
   if (config_.echo && !checksum_failed) {
     Bytes echo;
-    if (encode_instruction(frame.id, static_cast<Instruction>(frame.code), frame.params, echo) == EncodeResult::Ok)
-      out.push_back({end, echo});
+    if (codec_.instruction(frame.id, frame.code, frame.params, echo) == EncodeResult::Ok) out.push_back({end, echo});
   }
-
-  if (frame.code == static_cast<uint8_t>(Instruction::SyncWrite) && !checksum_failed) {
-    ++sync_writes_;
-    if (frame.params.size() < 2) return;
-    const uint8_t address = frame.params[0], length = frame.params[1];
-    if (length == 0) return;
-    for (size_t i = 2; i + length + 1 <= frame.params.size(); i += length + 1u) {
-      const uint8_t id = frame.params[i];
-      for (size_t k = 0; k < servos_.size(); ++k) {
-        if (servos_[k].id() != id) continue;
-        ++entries_[k].counters.instructions;
-        if (vanished(id, arrival)) {
-          ++entries_[k].counters.vanished_ignored;
-          continue;
-        }
-        servos_[k].sync_write(address, std::span<const uint8_t>(frame.params).subspan(i + 1, length));
-      }
-    }
+  if (!checksum_failed && frame.code == codec_.sync_write_code()) {
+    handle_sync_write(frame, arrival);
+    return;
+  }
+  if (!checksum_failed && codec_.protocol() == Protocol::V2 && frame.code == codec_.sync_read_code()) {
+    handle_sync_read(frame, arrival, out);
     return;
   }
 
@@ -128,46 +136,105 @@ void SimBus::handle(const Frame& frame, size_t wire_bytes, SimClock::time_point 
       continue;
     }
     Bytes params;
-    uint8_t error = checksum_failed ? static_cast<uint8_t>(s.standing_errors() | static_cast<uint8_t>(ErrorBit::Checksum))
-                                    : s.handle(frame, params);
+    const uint8_t error = checksum_failed ? s.checksum_error() : s.handle(frame, params);
     if (frame.id == kBroadcastId) continue;  // broadcasts are never answered
-    const uint8_t level = s.table()[reg::kStatusReturnLevel.address];
+    const uint8_t level = s.table()[s.layout().status_return_level.address];
     const bool answer = frame.code == static_cast<uint8_t>(Instruction::Ping) ||
                         (frame.code == static_cast<uint8_t>(Instruction::Read) && level >= 1) || level >= 2;
     if (!answer) continue;
-    // One fault at most per reply, so every injected fault is one event the host can count.
-    const Faults& f = config_.faults;
-    const double u = std::uniform_real_distribution<double>(0.0, 1.0)(rng_);
-    const bool drop = u < f.drop_reply_ratio;
-    const bool corrupt = !drop && u < f.drop_reply_ratio + f.corrupt_byte_ratio;
-    const bool spurious_error = !drop && !corrupt && u < f.drop_reply_ratio + f.corrupt_byte_ratio + f.error_bit_ratio;
-    if (drop) {
-      ++fc.dropped;
-      continue;
-    }
-    if (spurious_error) {
-      std::vector<uint8_t> bits;
-      for (unsigned b = 0; b < 7; ++b)
-        if (f.error_bits_mask & (1u << b)) bits.push_back(static_cast<uint8_t>(1u << b));
-      if (!bits.empty()) {
-        error |= bits[std::uniform_int_distribution<size_t>(0, bits.size() - 1)(rng_)];
-        ++fc.error_bits;
-      }
-    }
-    Bytes reply;
-    if (encode_status(s.id(), error, params, reply) != EncodeResult::Ok) continue;
-    if (corrupt) {
-      const size_t at = std::uniform_int_distribution<size_t>(0, reply.size() - 1)(rng_);
-      reply[at] ^= static_cast<uint8_t>(std::uniform_int_distribution<int>(1, 255)(rng_));
-      ++fc.corrupted;
-    }
-    const double return_delay_s = ServoModel::return_delay_s(s.table()[reg::kReturnDelay.address]);
-    const SimClock::time_point due =
-        line_free_ + seconds((config_.wire_timing ? return_delay_s : 0.0) + reply.size() * bt);
-    line_free_ = due;
-    ++fc.replies;
-    out.push_back({due, std::move(reply)});
+    reply(k, error, params, out);
   }
+}
+
+void SimBus::handle_sync_write(const Frame& frame, SimClock::time_point arrival) {
+  ++sync_writes_;
+  // 1.0: ADDR LEN; 2.0: ADDR_L ADDR_H LEN_L LEN_H; then [ID, LEN bytes] per servo.
+  const bool v2 = codec_.protocol() == Protocol::V2;
+  const size_t head = v2 ? 4 : 2;
+  if (frame.params.size() < head) return;
+  const uint16_t address = v2 ? make_word(frame.params[0], frame.params[1]) : frame.params[0];
+  const uint16_t length = v2 ? make_word(frame.params[2], frame.params[3]) : frame.params[1];
+  if (length == 0) return;
+  for (size_t i = head; i + length + 1 <= frame.params.size(); i += length + 1u) {
+    const uint8_t id = frame.params[i];
+    for (size_t k = 0; k < servos_.size(); ++k) {
+      if (servos_[k].id() != id) continue;
+      ++entries_[k].counters.instructions;
+      if (vanished(id, arrival)) {
+        ++entries_[k].counters.vanished_ignored;
+        continue;
+      }
+      servos_[k].sync_write(address, std::span<const uint8_t>(frame.params).subspan(i + 1, length));
+    }
+  }
+}
+
+void SimBus::handle_sync_read(const Frame& frame, SimClock::time_point arrival, std::vector<Outgoing>& out) {
+  ++sync_reads_;
+  if (frame.params.size() < 5) return;
+  const uint16_t address = make_word(frame.params[0], frame.params[1]);
+  const uint16_t length = make_word(frame.params[2], frame.params[3]);
+  // Each listed servo answers in the order of the list, one after the other on the line.
+  for (size_t i = 4; i < frame.params.size(); ++i) {
+    for (size_t k = 0; k < servos_.size(); ++k) {
+      SimServo& s = servos_[k];
+      if (s.id() != frame.params[i]) continue;
+      ++entries_[k].counters.instructions;
+      if (vanished(s.id(), arrival)) {
+        ++entries_[k].counters.vanished_ignored;
+        continue;
+      }
+      if (s.table()[s.layout().status_return_level.address] < 1) continue;
+      Bytes params;
+      const uint8_t error = s.read(address, length, params);
+      reply(k, error, params, out);
+    }
+  }
+}
+
+void SimBus::reply(size_t k, uint8_t error, const Bytes& params, std::vector<Outgoing>& out) {
+  SimServo& s = servos_[k];
+  ServoFaultCounters& fc = entries_[k].counters;
+  // One fault at most per reply, so every injected fault is one event the host can count.
+  const Faults& f = config_.faults;
+  const double u = std::uniform_real_distribution<double>(0.0, 1.0)(rng_);
+  const bool drop = u < f.drop_reply_ratio;
+  const bool corrupt = !drop && u < f.drop_reply_ratio + f.corrupt_byte_ratio;
+  const bool spurious_error = !drop && !corrupt && u < f.drop_reply_ratio + f.corrupt_byte_ratio + f.error_bit_ratio;
+  if (drop) {
+    ++fc.dropped;
+    return;
+  }
+  if (spurious_error) {
+    // 1.0: one of the mask's bits; 2.0: bit k of the mask stands for error number k + 1.
+    std::vector<uint8_t> bits;
+    for (unsigned b = 0; b < 7; ++b)
+      if (f.error_bits_mask & (1u << b)) bits.push_back(static_cast<uint8_t>(1u << b));
+    if (!bits.empty()) {
+      const uint8_t pick = bits[std::uniform_int_distribution<size_t>(0, bits.size() - 1)(rng_)];
+      if (codec_.protocol() == Protocol::V1) {
+        error |= pick;
+      } else {
+        uint8_t number = 1;
+        while ((1u << (number - 1)) != pick) ++number;
+        error = static_cast<uint8_t>((error & p2::kAlertBit) | number);
+      }
+      ++fc.error_bits;
+    }
+  }
+  Bytes bytes;
+  if (codec_.status(s.id(), error, params, bytes) != EncodeResult::Ok) return;
+  if (corrupt) {
+    const size_t at = std::uniform_int_distribution<size_t>(0, bytes.size() - 1)(rng_);
+    bytes[at] ^= static_cast<uint8_t>(std::uniform_int_distribution<int>(1, 255)(rng_));
+    ++fc.corrupted;
+  }
+  const double return_delay_s = ServoModel::return_delay_s(s.table()[s.layout().return_delay.address]);
+  const SimClock::time_point due =
+      line_free_ + seconds((config_.wire_timing ? return_delay_s : 0.0) + bytes.size() * byte_time_s());
+  line_free_ = due;
+  ++fc.replies;
+  out.push_back({due, std::move(bytes)});
 }
 
 nlohmann::json SimBus::dump(SimClock::time_point now) const {
@@ -176,30 +243,40 @@ nlohmann::json SimBus::dump(SimClock::time_point now) const {
     const SimServo& s = servos_[k];
     const ServoConfig& c = entries_[k].config;
     const ControlTable& t = s.table();
+    const ControlTableLayout& l = s.layout();
     const ServoFaultCounters& fc = entries_[k].counters;
-    auto joint_rad = [&](uint16_t ticks) { return c.direction * (c.model->position_rad(ticks) - c.offset_rad); };
-    const uint16_t goal = read_register(t, reg::kGoalPosition);
-    const uint16_t present = read_register(t, reg::kPresentPosition);
+    const bool v2 = l.protocol == Protocol::V2;
+    auto joint_rad = [&](int64_t ticks) {
+      return c.direction * (c.model->position_rad(static_cast<int32_t>(ticks)) - c.offset_rad);
+    };
+    auto position = [&](Register r) -> int64_t {
+      const uint32_t raw = read_register(t, r);
+      return v2 ? sign_extend(raw, r.size) : raw;
+    };
+    const int64_t goal = position(l.goal_position);
+    const int64_t present = position(l.present_position);
     servos.push_back({
         {"id", s.id()},
         {"joint", c.joint},
         {"model", std::string(c.model->name)},
-        {"model_number", read_register(t, reg::kModelNumber)},
-        {"torque_enable", t[reg::kTorqueEnable.address]},
+        {"model_number", read_register(t, l.model_number)},
+        {"protocol", protocol_number(l.protocol)},
+        {"torque_enable", t[l.torque_enable.address]},
         {"goal_position", goal},
-        {"goal_position_min_ever", s.goal_ever_written() ? s.goal_min_ever() : goal},
-        {"goal_position_max_ever", s.goal_ever_written() ? s.goal_max_ever() : goal},
+        {"goal_position_min_ever", s.goal_ever_written() ? int64_t{s.goal_min_ever()} : goal},
+        {"goal_position_max_ever", s.goal_ever_written() ? int64_t{s.goal_max_ever()} : goal},
         {"present_position", present},
         {"goal_joint_rad", joint_rad(goal)},
         {"present_joint_rad", joint_rad(present)},
-        {"goal_joint_rad_min_ever", joint_rad(s.goal_ever_written() ? s.goal_min_ever() : goal)},
-        {"goal_joint_rad_max_ever", joint_rad(s.goal_ever_written() ? s.goal_max_ever() : goal)},
-        {"moving_speed", read_register(t, reg::kMovingSpeed)},
-        {"torque_limit", read_register(t, reg::kTorqueLimit)},
-        {"return_delay", t[reg::kReturnDelay.address]},
-        {"status_return_level", t[reg::kStatusReturnLevel.address]},
-        {"temperature_c", t[reg::kPresentTemperature.address]},
-        {"registers", std::vector<int>(t.begin(), t.end())},
+        {"goal_joint_rad_min_ever", joint_rad(s.goal_ever_written() ? int64_t{s.goal_min_ever()} : goal)},
+        {"goal_joint_rad_max_ever", joint_rad(s.goal_ever_written() ? int64_t{s.goal_max_ever()} : goal)},
+        {"moving_speed", read_register(t, l.moving_speed)},
+        {"torque_limit", read_register(t, l.torque_limit)},
+        {"return_delay", t[l.return_delay.address]},
+        {"status_return_level", t[l.status_return_level.address]},
+        {"temperature_c", t[l.present_temperature.address]},
+        {"hardware_error_status", l.hardware_error_status.exists() ? t[l.hardware_error_status.address] : 0},
+        {"registers", std::vector<int>(t.begin(), t.begin() + l.table_size)},
         {"instructions", fc.instructions},
         {"replies", fc.replies},
         {"faults",
@@ -219,7 +296,9 @@ nlohmann::json SimBus::dump(SimClock::time_point now) const {
   return {
       {"time_s", std::chrono::duration<double>(now - start_).count()},
       {"baud_bps", config_.baud_bps},
+      {"protocol", protocol_number(codec_.protocol())},
       {"sync_writes", sync_writes_},
+      {"sync_reads", sync_reads_},
       {"instruction_checksum_errors", checksum_errors_},
       {"faults",
        {{"dropped", dropped},
@@ -238,7 +317,7 @@ SimSetup load_sim_setup(const std::string& sim_file, const std::string& servos_f
   root.expect_only({"bus_config", "baud_bps", "wire_timing", "echo", "return_delay_us", "status_return_level", "physics",
                     "faults", "model_number_overrides", "initial_rad"});
   SimConfig& c = setup.config;
-  if (root.has("baud_bps")) c.baud_bps = root.get_in("baud_bps", 7343, 3e6);
+  if (root.has("baud_bps")) c.baud_bps = root.get_in("baud_bps", 7343, 4.5e6);
   c.wire_timing = root.get_or<bool>("wire_timing", c.wire_timing);
   c.echo = root.get_or<bool>("echo", c.echo);
   if (root.has("return_delay_us"))
@@ -258,7 +337,8 @@ SimSetup load_sim_setup(const std::string& sim_file, const std::string& servos_f
   if (root.has("faults")) {
     const rt::ConfigNode q = root.child("faults");
     q.expect_only({"seed", "drop_reply_ratio", "corrupt_byte_ratio", "error_bit_ratio", "error_bits_mask", "vanish_id",
-                   "vanish_at_s", "vanish_for_s", "overheat_id", "overheat_at_s"});
+                   "vanish_at_s", "vanish_for_s", "overheat_id", "overheat_at_s", "hardware_error_id",
+                   "hardware_error_bits", "hardware_error_at_s"});
     Faults& x = c.faults;
     if (q.has("seed")) x.seed = static_cast<uint64_t>(q.get_in("seed", 0, 1e15));
     if (q.has("drop_reply_ratio")) x.drop_reply_ratio = q.get_in("drop_reply_ratio", 0, 1);
@@ -272,6 +352,9 @@ SimSetup load_sim_setup(const std::string& sim_file, const std::string& servos_f
     if (q.has("vanish_for_s")) x.vanish_for_s = q.get_in("vanish_for_s", 0, 1e9);
     if (q.has("overheat_id")) x.overheat_id = static_cast<int>(q.get_in("overheat_id", -1, 253));
     if (q.has("overheat_at_s")) x.overheat_at_s = q.get_in("overheat_at_s", 0, 1e9);
+    if (q.has("hardware_error_id")) x.hardware_error_id = static_cast<int>(q.get_in("hardware_error_id", -1, 253));
+    if (q.has("hardware_error_bits")) x.hardware_error_bits = static_cast<uint8_t>(q.get_in("hardware_error_bits", 0, 255));
+    if (q.has("hardware_error_at_s")) x.hardware_error_at_s = q.get_in("hardware_error_at_s", 0, 1e9);
   }
   if (root.has("model_number_overrides"))
     for (const rt::ConfigNode& e : root.child("model_number_overrides").elements())
@@ -289,6 +372,13 @@ SimSetup load_sim_setup(const std::string& sim_file, const std::string& servos_f
   if (servos_file.empty()) root.fail("bus_config", "missing (or pass --bus FILE)");
   setup.servos_file = servos_file;
   setup.servos = load_servos(servos_file);
+  for (const ServoConfig& sc : setup.servos) {
+    if (sc.model->protocol() != setup.servos.front().model->protocol())
+      root.fail("bus_config", servos_file + ": " + std::string(sc.model->name) + " and " +
+                                  std::string(setup.servos.front().model->name) + " on one chain: they speak different protocols");
+  }
+  if (c.faults.hardware_error_id >= 0 && !setup.servos.empty() && setup.servos.front().model->protocol() == Protocol::V1)
+    root.fail("faults", "hardware_error_id: Protocol 2.0 servos only (Protocol 1.0 has no hardware error status)");
   return setup;
 }
 

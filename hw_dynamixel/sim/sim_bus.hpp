@@ -1,8 +1,10 @@
 #pragma once
 // A chain of simulated servos on one half-duplex line: it takes the host's bytes as they arrive and
 // says which bytes go back when. Wire timing: 10 bits per byte at the configured baud rate, the
-// servo's return delay (register 5), and one line clock, so a READ queued behind a SYNC_WRITE waits
-// for it. Faults are injected from a seeded generator, and every injected fault is counted.
+// servo's return delay, and one line clock, so a READ queued behind a SYNC_WRITE waits for it, and
+// the replies to a SYNC_READ (Protocol 2.0) follow one another. The protocol is the servos' models'
+// (all on one chain speak the same). Faults are injected from a seeded generator, and every injected
+// fault is counted.
 
 #include "conbe/hw_dynamixel/bus_config.hpp"
 #include "sim_servo.hpp"
@@ -12,6 +14,7 @@
 #include <chrono>
 #include <cstdint>
 #include <random>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -30,6 +33,9 @@ struct Faults {
   double vanish_for_s = 1e9;         // ... for this long
   int overheat_id = -1;              // this servo's temperature jumps above its limit ...
   double overheat_at_s = 0.0;        // ... at this time after start
+  int hardware_error_id = -1;        // 2.0: this servo latches hardware error bits ...
+  uint8_t hardware_error_bits = 0;   // ... these (e.g. 0x10 electrical shock, 0x08 encoder) ...
+  double hardware_error_at_s = 0.0;  // ... at this time after start
 };
 
 struct SimConfig {
@@ -72,6 +78,8 @@ class SimBus {
   [[nodiscard]] const SimServo& servo(size_t i) const { return servos_[i]; }
   [[nodiscard]] SimServo& servo(size_t i) { return servos_[i]; }  // tests reach into a servo's table
   [[nodiscard]] uint64_t sync_writes() const { return sync_writes_; }
+  [[nodiscard]] uint64_t sync_reads() const { return sync_reads_; }
+  [[nodiscard]] Protocol protocol() const { return codec_.protocol(); }
 
  private:
   struct Entry {
@@ -84,17 +92,24 @@ class SimBus {
   /// known (the servo answers with its checksum error bit and does nothing else).
   void handle(const Frame& frame, size_t wire_bytes, SimClock::time_point arrival, std::vector<Outgoing>& out,
               bool checksum_failed);
+  void handle_sync_write(const Frame& frame, SimClock::time_point arrival);
+  void handle_sync_read(const Frame& frame, SimClock::time_point arrival, std::vector<Outgoing>& out);
+  /// Sends servo k's status after whatever is on the line, with at most one injected fault.
+  void reply(size_t k, uint8_t error, const Bytes& params, std::vector<Outgoing>& out);
   [[nodiscard]] double byte_time_s() const { return config_.wire_timing ? 10.0 / config_.baud_bps : 0.0; }
 
   SimConfig config_;
   std::vector<SimServo> servos_;
   std::vector<Entry> entries_;
-  FrameParser parser_{FrameKind::Instruction};
+  PacketCodec codec_;
+  StreamScanner parser_;
   std::mt19937_64 rng_;
   SimClock::time_point start_;
   SimClock::time_point last_step_;
   SimClock::time_point line_free_;
   bool overheat_done_ = false;
+  bool hardware_error_done_ = false;
+  uint64_t sync_reads_ = 0;
   uint64_t checksum_errors_ = 0;
   uint64_t sync_writes_ = 0;
 };

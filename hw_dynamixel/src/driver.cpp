@@ -1,6 +1,7 @@
 #include "conbe/hw_dynamixel/driver.hpp"
 
 #include "conbe/hw_dynamixel/error_bits.hpp"
+#include "conbe/hw_dynamixel/status_error2.hpp"
 #include "conbe/hw_dynamixel/wire_timing.hpp"
 
 #include <algorithm>
@@ -32,6 +33,8 @@ const char* to_string(StartResult r) {
     case StartResult::BadLimits: return "bad limits";
     case StartResult::BusError: return "bus error";
     case StartResult::OutsideLimits: return "a servo is outside its joint's limits";
+    case StartResult::WrongMode: return "a servo is not in a position mode";
+    case StartResult::HardwareError: return "a servo reports a hardware error";
   }
   return "?";
 }
@@ -44,6 +47,8 @@ const char* to_string(TorqueOffReason r) {
     case TorqueOffReason::Overheating: return "overheating";
     case TorqueOffReason::Overload: return "overload";
     case TorqueOffReason::Shutdown: return "shutdown";
+    case TorqueOffReason::ElectricalShock: return "electrical shock";
+    case TorqueOffReason::HardwareError: return "hardware error";
   }
   return "?";
 }
@@ -59,6 +64,38 @@ std::string fixed(double v, int digits) {
 
 std::string who(const ServoConfig& c) {
   return "servo id " + std::to_string(c.id) + " (" + c.joint + ", " + std::string(c.model->name) + ")";
+}
+
+std::string hex(unsigned v) {
+  static constexpr char kDigits[] = "0123456789ABCDEF";
+  return std::string("0x") + kDigits[(v >> 4) & 0xF] + kDigits[v & 0xF];
+}
+
+const char* mode_name(uint8_t mode) {
+  switch (mode) {
+    case 0: return "current";
+    case 1: return "velocity";
+    case 3: return "position";
+    case 4: return "extended position";
+    case 5: return "current-based position";
+    case 16: return "PWM";
+  }
+  return "unknown";
+}
+
+/// The registers' bytes of one servo's part of a SYNC_WRITE of `block`.
+void put_field(std::vector<uint8_t>& data, Block block, Register r, uint32_t value) {
+  if (!block.contains(r)) return;
+  for (unsigned i = 0; i < r.size; ++i) data[r.address - block.address + i] = static_cast<uint8_t>(value >> (8 * i));
+}
+
+/// The torque-off reason for a 2.0 hardware error: the most severe bit first.
+TorqueOffReason reason_for(uint8_t hardware_error) {
+  using p2::HardwareErrorBit;
+  if (p2::has(hardware_error, HardwareErrorBit::ElectricalShock)) return TorqueOffReason::ElectricalShock;
+  if (p2::has(hardware_error, HardwareErrorBit::Overheating)) return TorqueOffReason::Overheating;
+  if (p2::has(hardware_error, HardwareErrorBit::Overload)) return TorqueOffReason::Overload;
+  return TorqueOffReason::HardwareError;
 }
 }  // namespace
 
@@ -86,7 +123,7 @@ Driver::Driver(Bus& bus, std::vector<ServoConfig> servos, std::map<std::string, 
   pending_.resize(joints_.size());
 }
 
-double Driver::servo_to_joint_rad(const Joint& j, uint16_t ticks) const {
+double Driver::servo_to_joint_rad(const Joint& j, int32_t ticks) const {
   return j.cfg.direction * (j.cfg.model->position_rad(ticks) - j.cfg.offset_rad);
 }
 
@@ -100,6 +137,12 @@ Driver::Joint* Driver::find_joint(const std::string& name) {
   for (Joint& j : joints_)
     if (j.cfg.joint == name) return &j;
   return nullptr;
+}
+
+bool Driver::refused(const Reply& reply) const {
+  // 1.0's error bits report the servo's state as much as the instruction's fate: only 2.0's error
+  // number says "not done".
+  return bus_.protocol() == Protocol::V2 && p2::error_number(reply.error) != p2::StatusError::None;
 }
 
 void Driver::event(const std::string& text) {
@@ -126,82 +169,130 @@ DriverStats Driver::stats() const {
 
 StartResult Driver::configure(std::string& message) {
   const WideMargin wide(bus_, options_.startup_margin_s);
-  Reply reply;
-  for (Joint& j : joints_) {
-    const ServoConfig& c = j.cfg;
-    TxResult r = TxResult::Timeout;
-    for (int attempt = 0; attempt < std::max(1, options_.ping_attempts) && r != TxResult::Ok; ++attempt)
-      r = bus_.ping(c.id, reply);
-    if (r != TxResult::Ok) {
-      message = who(c) + " does not answer PING (" + to_string(r) + "): check power, wiring, id and baud rate";
-      return r == TxResult::IoError ? StartResult::BusError : StartResult::NoReply;
-    }
-    if (bus_.read(c.id, reg::kModelNumber.address, 2, reply) != TxResult::Ok) {
-      message = who(c) + ": cannot read its model number";
-      return StartResult::NoReply;
-    }
-    if (bus_.last_reply_was_echo()) {
-      message = who(c) + ": the reply to READ (model number) is our own request, byte for byte: the port echoes "
-                "what it is sent (a half-duplex adapter without echo cancellation: set echo: true; or a loopback "
-                "or a terminal, not a Dynamixel bus)";
-      return StartResult::BusError;
-    }
-    const uint16_t model = make_word(reply.params[0], reply.params[1]);
-    if (model != c.model->model_number) {
-      const ServoModel* found = find_model(model);
-      message = "servo id " + std::to_string(c.id) + " (" + c.joint + ") reports model number " +
-                std::to_string(model) + (found ? " (" + std::string(found->name) + ")" : std::string(" (unknown)")) +
-                ", but the config says " + std::string(c.model->name) + " (model number " +
-                std::to_string(c.model->model_number) + "): refusing to drive it";
-      return StartResult::WrongModel;
-    }
-    if (bus_.read(c.id, reg::kStatusReturnLevel.address, 1, reply) != TxResult::Ok) {
-      message = who(c) + ": cannot read its status return level";
-      return StartResult::NoReply;
-    }
-    bus_.set_status_return_level(c.id, reply.params[0]);
-    if (const TxResult rr = bus_.read(c.id, reg::kCwAngleLimit.address, 4, reply); rr != TxResult::Ok) {
-      message = who(c) + ": cannot read its angle limits (" + to_string(rr) + ")";
-      return StartResult::NoReply;
-    }
-    const uint16_t cw = make_word(reply.params[0], reply.params[1]);
-    const uint16_t ccw = make_word(reply.params[2], reply.params[3]);
-    if (cw == 0 && ccw == 0) {
-      message = who(c) + " is in wheel mode (both angle limits 0): refusing to drive it as a joint";
-      return StartResult::BadLimits;
-    }
-    if (cw >= ccw || ccw > c.model->max_position_ticks) {
-      message = who(c) + ": angle limits CW " + std::to_string(cw) + " / CCW " + std::to_string(ccw) + " make no range";
-      return StartResult::BadLimits;
-    }
-    j.min_ticks = cw;
-    j.max_ticks = ccw;
-    // Narrow the joint-space limits to what the servo allows (direction may swap the ends).
-    const double a = servo_to_joint_rad(j, cw), b = servo_to_joint_rad(j, ccw);
-    j.limits.min_rad = std::max(j.limits.min_rad, std::min(a, b));
-    j.limits.max_rad = std::min(j.limits.max_rad, std::max(a, b));
-    if (j.limits.min_rad > j.limits.max_rad) {
-      message = who(c) + ": the configured range lies outside the servo's angle limits";
-      return StartResult::BadLimits;
-    }
-    if (options_.return_delay_s) {
-      const uint8_t units = ServoModel::return_delay_units(*options_.return_delay_s);
-      if (bus_.write_byte(c.id, reg::kReturnDelay.address, units, reply) != TxResult::Ok) {
-        message = who(c) + ": cannot set its return delay";
-        return StartResult::NoReply;
-      }
-      bus_.set_return_delay_s(c.id, ServoModel::return_delay_s(units));
-    } else {
-      if (bus_.read(c.id, reg::kReturnDelay.address, 1, reply) != TxResult::Ok) {
-        message = who(c) + ": cannot read its return delay";
-        return StartResult::NoReply;
-      }
-      bus_.set_return_delay_s(c.id, ServoModel::return_delay_s(reply.params[0]));
-    }
-    j.reading.min_rad = j.limits.min_rad;
-    j.reading.max_rad = j.limits.max_rad;
-  }
+  for (Joint& j : joints_)
+    if (const StartResult r = configure_joint(j, message); r != StartResult::Ok) return r;
   message = "ok";
+  return StartResult::Ok;
+}
+
+StartResult Driver::configure_joint(Joint& j, std::string& message) {
+  const ServoConfig& c = j.cfg;
+  const ControlTableLayout& t = table();
+  Reply reply;
+  if (c.model->protocol() != bus_.protocol()) {
+    message = who(c) + " speaks Protocol " + std::to_string(protocol_number(c.model->protocol())) +
+              ", but the bus is configured for Protocol " + std::to_string(protocol_number(bus_.protocol())) +
+              " (protocol: in hw_dynamixel.yaml): refusing to drive it";
+    return StartResult::WrongModel;
+  }
+  TxResult r = TxResult::Timeout;
+  for (int attempt = 0; attempt < std::max(1, options_.ping_attempts) && r != TxResult::Ok; ++attempt)
+    r = bus_.ping(c.id, reply);
+  if (r != TxResult::Ok) {
+    message = who(c) + " does not answer PING (" + to_string(r) + "): check power, wiring, id, baud rate and protocol";
+    return r == TxResult::IoError ? StartResult::BusError : StartResult::NoReply;
+  }
+  if (bus_.read(c.id, t.model_number.address, t.model_number.size, reply) != TxResult::Ok) {
+    message = who(c) + ": cannot read its model number";
+    return StartResult::NoReply;
+  }
+  if (bus_.last_reply_was_echo()) {
+    message = who(c) + ": the reply to READ (model number) is our own request, byte for byte: the port echoes "
+              "what it is sent (a half-duplex adapter without echo cancellation: set echo: true; or a loopback "
+              "or a terminal, not a Dynamixel bus)";
+    return StartResult::BusError;
+  }
+  const uint16_t model = make_word(reply.params[0], reply.params[1]);
+  if (model != c.model->model_number) {
+    const ServoModel* found = find_model(model);
+    message = "servo id " + std::to_string(c.id) + " (" + c.joint + ") reports model number " +
+              std::to_string(model) + (found ? " (" + std::string(found->name) + ")" : std::string(" (unknown)")) +
+              ", but the config says " + std::string(c.model->name) + " (model number " +
+              std::to_string(c.model->model_number) + "): refusing to drive it";
+    return StartResult::WrongModel;
+  }
+  if (bus_.read(c.id, t.status_return_level.address, 1, reply) != TxResult::Ok) {
+    message = who(c) + ": cannot read its status return level";
+    return StartResult::NoReply;
+  }
+  bus_.set_status_return_level(c.id, reply.params[0]);
+  bool position_limits_apply = true;
+  if (t.operating_mode.exists()) {
+    if (bus_.read(c.id, t.operating_mode.address, 1, reply) != TxResult::Ok) {
+      message = who(c) + ": cannot read its operating mode";
+      return StartResult::NoReply;
+    }
+    const uint8_t mode = reply.params[0];
+    if (mode != xreg::kPositionMode && mode != xreg::kExtendedPositionMode) {
+      message = who(c) + " is in operating mode " + std::to_string(mode) + " (" + mode_name(mode) +
+                "): refusing to drive it as a joint; set Operating Mode (11) to 3 (position) or 4 (extended "
+                "position) with its torque off";
+      return StartResult::WrongMode;
+    }
+    // Extended position mode ignores the position limit registers: joints.yaml alone bounds it.
+    position_limits_apply = mode == xreg::kPositionMode;
+  }
+  if (t.hardware_error_status.exists()) {
+    if (bus_.read(c.id, t.hardware_error_status.address, 1, reply) != TxResult::Ok) {
+      message = who(c) + ": cannot read its hardware error status";
+      return StartResult::NoReply;
+    }
+    j.reading.hardware_error = reply.params[0];
+    if (reply.params[0] != 0) {
+      message = who(c) + " reports a hardware error: " + p2::describe_hardware_error(reply.params[0]) +
+                " (Hardware Error Status " + hex(reply.params[0]) +
+                "): refusing to drive it; find the cause, then reboot it (REBOOT instruction or power cycle)";
+      return StartResult::HardwareError;
+    }
+  }
+  // Angle (position) limits: one READ spanning both registers.
+  const uint16_t from = std::min(t.min_position_limit.address, t.max_position_limit.address);
+  const Block span{from, static_cast<uint16_t>(std::max(t.min_position_limit.end(), t.max_position_limit.end()) - from)};
+  if (const TxResult rr = bus_.read(c.id, span.address, span.length, reply); rr != TxResult::Ok) {
+    message = who(c) + ": cannot read its angle limits (" + to_string(rr) + ")";
+    return StartResult::NoReply;
+  }
+  uint32_t lo = field(reply.params.data(), span, t.min_position_limit);
+  uint32_t hi = field(reply.params.data(), span, t.max_position_limit);
+  if (t.protocol == Protocol::V1 && lo == 0 && hi == 0) {
+    message = who(c) + " is in wheel mode (both angle limits 0): refusing to drive it as a joint";
+    return StartResult::BadLimits;
+  }
+  if (!position_limits_apply) {
+    lo = 0;
+    hi = c.model->max_position_ticks;
+  }
+  if (lo >= hi || hi > c.model->max_position_ticks) {
+    message = who(c) + ": angle limits CW " + std::to_string(lo) + " / CCW " + std::to_string(hi) + " make no range";
+    return StartResult::BadLimits;
+  }
+  j.min_ticks = static_cast<uint16_t>(lo);
+  j.max_ticks = static_cast<uint16_t>(hi);
+  // Narrow the joint-space limits to what the servo allows (direction may swap the ends).
+  const double a = servo_to_joint_rad(j, j.min_ticks), b = servo_to_joint_rad(j, j.max_ticks);
+  j.limits.min_rad = std::max(j.limits.min_rad, std::min(a, b));
+  j.limits.max_rad = std::min(j.limits.max_rad, std::max(a, b));
+  if (j.limits.min_rad > j.limits.max_rad) {
+    message = who(c) + ": the configured range lies outside the servo's angle limits";
+    return StartResult::BadLimits;
+  }
+  // Return delay: read, and written only when it differs (on 2.0 it is EEPROM, writable only with
+  // the torque off: a re-run after a reopened port finds it set already).
+  if (bus_.read(c.id, t.return_delay.address, 1, reply) != TxResult::Ok) {
+    message = who(c) + ": cannot read its return delay";
+    return StartResult::NoReply;
+  }
+  uint8_t delay_units = reply.params[0];
+  if (options_.return_delay_s && ServoModel::return_delay_units(*options_.return_delay_s) != delay_units) {
+    delay_units = ServoModel::return_delay_units(*options_.return_delay_s);
+    if (bus_.write_byte(c.id, t.return_delay.address, delay_units, reply) != TxResult::Ok || refused(reply)) {
+      message = who(c) + ": cannot set its return delay";
+      return StartResult::NoReply;
+    }
+  }
+  bus_.set_return_delay_s(c.id, ServoModel::return_delay_s(delay_units));
+  j.reading.min_rad = j.limits.min_rad;
+  j.reading.max_rad = j.limits.max_rad;
   return StartResult::Ok;
 }
 
@@ -232,16 +323,16 @@ StartResult Driver::activate(Clock::time_point now, std::string& message) {
                              fixed(j.cfg.model->moving_speed_rad_s(j.creep_units), 3) + " rad/s");
     j.goal.position_ticks = joint_to_ticks(j, p);  // clamped: the nearest limit
     j.goal.speed_units = j.cfg.model->moving_speed_units(j.limits.max_velocity_rad_s);
-    j.goal.torque_units = ServoModel::torque_limit_units(j.cfg.torque_limit_ratio);
+    j.goal.torque_units = j.cfg.model->torque_units(j.cfg.torque_limit_ratio);
+    j.torque_written.reset();
     j.last_target = now;
     refresh_reading(j);
   }
   for (const std::string& e : creep_events) event(e);
-  // 2. Goals out, then torque on: the servos hold where they are. A servo whose torque a fault
-  // turned off stays off (an activation after a reopened port must not revive it).
-  auto faulted = [](const Joint& j) {
-    return j.off_reason == TorqueOffReason::Overheating || j.off_reason == TorqueOffReason::Overload;
-  };
+  // 2. Goals out, then torque on once each servo's goal reads back as its present position: a
+  // SYNC_WRITE has no reply, and a lost one would leave an old goal to jump to. A servo whose torque
+  // a fault turned off stays off (an activation after a reopened port must not revive it).
+  auto faulted = [](const Joint& j) { return is_fault(j.off_reason); };
   for (Joint& j : joints_) j.torque_on = !faulted(j);  // so write_goals includes them
   if (write_goals(false) != TxResult::Ok) {
     message = "cannot write the first goals";
@@ -250,6 +341,10 @@ StartResult Driver::activate(Clock::time_point now, std::string& message) {
   for (Joint& j : joints_) {
     j.torque_on = false;
     if (faulted(j)) continue;
+    if (!goal_confirmed(j)) {
+      message = who(j.cfg) + ": its goal position does not read back as its present position: torque stays off";
+      return StartResult::BusError;
+    }
     if (!torque_on(j)) {
       message = who(j.cfg) + ": cannot enable its torque";
       return StartResult::NoReply;
@@ -305,7 +400,7 @@ TargetResult Driver::set_targets(const TargetCommand& cmd, Clock::time_point now
     Goal g;
     g.position_ticks = joint_to_ticks(j, p);
     g.speed_units = j.cfg.model->moving_speed_units(v);
-    g.torque_units = ServoModel::torque_limit_units(t);
+    g.torque_units = j.cfg.model->torque_units(t);
     goals.emplace_back(index, g);
   }
   {
@@ -376,7 +471,7 @@ void Driver::apply_pending(Clock::time_point now, bool& carried_new_target) {
     Joint& j = joints_[k];
     j.last_target = now;
     if (!j.responding) continue;  // a vanished servo's joint is held
-    if (j.off_reason == TorqueOffReason::Overheating || j.off_reason == TorqueOffReason::Overload) continue;
+    if (is_fault(j.off_reason)) continue;
     j.goal = pending[k].goal;
     carried_new_target = true;
     if (j.watchdog_tripped) {
@@ -389,29 +484,32 @@ void Driver::apply_pending(Clock::time_point now, bool& carried_new_target) {
 }
 
 TxResult Driver::write_goals(bool carried_new_target) {
+  const ControlTableLayout& t = table();
   std::vector<SyncWriteEntry> entries;
   entries.reserve(joints_.size());
   for (Joint& j : joints_) {
     if (!j.torque_on && !j.needs_torque_on) continue;
     const Goal& g = j.goal;
     const uint16_t speed = j.creeping ? std::min(g.speed_units, j.creep_units) : g.speed_units;
-    entries.push_back({j.cfg.id,
-                       {lo_byte(g.position_ticks), hi_byte(g.position_ticks), lo_byte(speed), hi_byte(speed),
-                        lo_byte(g.torque_units), hi_byte(g.torque_units)}});
+    SyncWriteEntry e{j.cfg.id, std::vector<uint8_t>(t.goal_block.length, 0)};
+    put_field(e.data, t.goal_block, t.goal_position, g.position_ticks);
+    put_field(e.data, t.goal_block, t.moving_speed, speed);
+    put_field(e.data, t.goal_block, t.torque_limit, g.torque_units);
+    entries.push_back(std::move(e));
     j.reading.goal_ticks = g.position_ticks;
     j.reading.goal_rad = servo_to_joint_rad(j, g.position_ticks);
   }
-  TxResult r = TxResult::Ok;
-  if (!entries.empty()) {
-    r = bus_.sync_write(reg::kGoalBlockStart, reg::kGoalBlockLength, entries);
+  TxResult r = write_torque_limits();
+  if (!entries.empty() && r != TxResult::IoError) {
+    r = bus_.sync_write(t.goal_block.address, t.goal_block.length, entries);
     ++stats_.sync_writes;
   }
   if (carried_new_target) {
     std::vector<LatencySample> samples;
     samples.swap(in_flight_latency_);
-    const int64_t t = wall_clock_ns_ ? wall_clock_ns_() : 0;
+    const int64_t now_ns = wall_clock_ns_ ? wall_clock_ns_() : 0;
     for (LatencySample& s : samples) {
-      s.write_time_ns = t;
+      s.write_time_ns = now_ns;
       latency_.add(s);
       if (latency_cb_) latency_cb_(s);
     }
@@ -425,10 +523,40 @@ TxResult Driver::write_goals(bool carried_new_target) {
   return r;
 }
 
+TxResult Driver::write_torque_limits() {
+  const ControlTableLayout& t = table();
+  if (t.goal_block.contains(t.torque_limit)) return TxResult::Ok;  // 1.0: it is in every goal write
+  std::vector<SyncWriteEntry> entries;
+  for (Joint& j : joints_) {
+    if (!j.torque_on && !j.needs_torque_on) continue;
+    if (j.torque_written == j.goal.torque_units) continue;
+    SyncWriteEntry e{j.cfg.id, std::vector<uint8_t>(t.torque_limit.size, 0)};
+    put_field(e.data, Block{t.torque_limit.address, t.torque_limit.size}, t.torque_limit, j.goal.torque_units);
+    entries.push_back(std::move(e));
+    j.torque_written = j.goal.torque_units;
+  }
+  if (entries.empty()) return TxResult::Ok;
+  return bus_.sync_write(t.torque_limit.address, t.torque_limit.size, entries);
+}
+
+bool Driver::goal_confirmed(Joint& j) {
+  const Register goal = table().goal_position;
+  Reply reply;
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    if (bus_.read(j.cfg.id, goal.address, goal.size, reply) == TxResult::Ok && reply.params.size() == goal.size &&
+        field(reply.params.data(), Block{goal.address, goal.size}, goal) == j.goal.position_ticks)
+      return true;
+    // Not there (the SYNC_WRITE was lost or corrupted on the line): write it to this servo alone.
+    (void)bus_.write_register(j.cfg.id, goal, j.goal.position_ticks, reply);
+  }
+  return false;
+}
+
 bool Driver::torque_on(Joint& j) {
   Reply reply;
   for (int attempt = 0; attempt < 3; ++attempt) {
-    if (bus_.write_byte(j.cfg.id, reg::kTorqueEnable.address, 1, reply) == TxResult::Ok) {
+    // 2.0: a servo with a latched hardware error answers "result fail" and keeps its torque off.
+    if (bus_.write_byte(j.cfg.id, table().torque_enable.address, 1, reply) == TxResult::Ok && !refused(reply)) {
       j.torque_on = true;
       j.off_reason = TorqueOffReason::None;
       return true;
@@ -441,7 +569,7 @@ void Driver::torque_off(Joint& j, TorqueOffReason why) {
   Reply reply;
   bool ok = false;
   for (int attempt = 0; attempt < 3 && !ok; ++attempt)
-    ok = bus_.write_byte(j.cfg.id, reg::kTorqueEnable.address, 0, reply) == TxResult::Ok;
+    ok = bus_.write_byte(j.cfg.id, table().torque_enable.address, 0, reply) == TxResult::Ok;
   j.torque_on = false;
   j.needs_torque_on = false;
   j.off_reason = why;
@@ -475,8 +603,31 @@ bool Driver::answers_with_wide_margin(Joint& j) {
 }
 
 TxResult Driver::read_state(Joint& j) {
+  const Block b = table().state_block;
   Reply reply;
-  const TxResult r = bus_.read(j.cfg.id, reg::kStateBlockStart, reg::kStateBlockLength, reply);
+  const TxResult r = bus_.read(j.cfg.id, b.address, b.length, reply);
+  take_state(j, r, reply);
+  return r;
+}
+
+TxResult Driver::read_states(const std::vector<Joint*>& due) {
+  if (due.empty()) return TxResult::Ok;
+  const Block b = table().state_block;
+  std::vector<uint8_t> ids;
+  ids.reserve(due.size());
+  for (const Joint* j : due) ids.push_back(j->cfg.id);
+  std::vector<SyncReadReply> replies;
+  const TxResult r = bus_.sync_read(b.address, b.length, ids, replies);
+  ++stats_.sync_reads;
+  if (r != TxResult::Ok) {
+    for (Joint* j : due) refresh_reading(*j);
+    return r;
+  }
+  for (size_t k = 0; k < due.size(); ++k) take_state(*due[k], replies[k].result, replies[k].reply);
+  return TxResult::Ok;
+}
+
+void Driver::take_state(Joint& j, TxResult r, const Reply& reply) {
   if (r == TxResult::Timeout) {
     ++j.consecutive_timeouts;
     if (j.responding && j.consecutive_timeouts >= options_.vanish_after_timeouts && answers_with_wide_margin(j)) {
@@ -495,21 +646,26 @@ TxResult Driver::read_state(Joint& j) {
   }
   if (r != TxResult::Ok) {
     refresh_reading(j);
-    return r;
+    return;
   }
   j.consecutive_timeouts = 0;
   if (!j.responding) {
     j.responding = true;
     event(who(j.cfg) + " answers again");
   }
-  const Bytes& p = reply.params;
+  const ControlTableLayout& t = table();
   const ServoModel& m = *j.cfg.model;
+  const uint8_t* d = reply.params.data();
+  const Block b = t.state_block;
+  const uint32_t raw_position = field(d, b, t.present_position);
+  const int32_t ticks = t.protocol == Protocol::V2 ? sign_extend(raw_position, t.present_position.size)
+                                                   : static_cast<int32_t>(raw_position);
   j.reading.have_state = true;
-  j.reading.position_rad = servo_to_joint_rad(j, make_word(p[0], p[1]));
-  j.reading.velocity_rad_s = j.cfg.direction * m.present_speed_rad_s(make_word(p[2], p[3]));
-  j.reading.load_ratio = j.cfg.direction * ServoModel::load_ratio(make_word(p[4], p[5]));
-  j.reading.voltage_v = ServoModel::voltage_v(p[6]);
-  j.reading.temperature_c = ServoModel::temperature_c(p[7]);
+  j.reading.position_rad = servo_to_joint_rad(j, ticks);
+  j.reading.velocity_rad_s = j.cfg.direction * m.present_speed_rad_s(field(d, b, t.present_speed));
+  j.reading.load_ratio = j.cfg.direction * m.present_load_ratio(field(d, b, t.present_load));
+  j.reading.voltage_v = ServoModel::voltage_v(field(d, b, t.present_voltage));
+  j.reading.temperature_c = ServoModel::temperature_c(field(d, b, t.present_temperature));
   j.reading.error_bits = reply.error;
   if (j.creeping) {
     const double tol = m.rad_per_tick();
@@ -518,7 +674,14 @@ TxResult Driver::read_state(Joint& j) {
       event(j.cfg.joint + " is inside its limits: the creep is over, targets move it at their own speed");
     }
   }
-  if (needs_torque_off(reply.error) && (j.torque_on || j.off_reason == TorqueOffReason::None)) {
+  if (t.protocol == Protocol::V2) {
+    if (p2::alert(reply.error)) {
+      check_hardware_error(j);
+    } else {
+      j.hardware_error_read = false;
+      j.reading.hardware_error = 0;
+    }
+  } else if (needs_torque_off(reply.error) && (j.torque_on || j.off_reason == TorqueOffReason::None)) {
     const TorqueOffReason why =
         has(reply.error, ErrorBit::Overheating) ? TorqueOffReason::Overheating : TorqueOffReason::Overload;
     torque_off(j, why);
@@ -527,7 +690,26 @@ TxResult Driver::read_state(Joint& j) {
           std::to_string(j.reading.temperature_c) + " C: torque off");
   }
   refresh_reading(j);
-  return r;
+}
+
+void Driver::check_hardware_error(Joint& j) {
+  // Once per alert while the torque is off already: the error stays until the servo is rebooted.
+  if (j.hardware_error_read && !j.torque_on) return;
+  Reply reply;
+  const Register hes = table().hardware_error_status;
+  if (bus_.read(j.cfg.id, hes.address, hes.size, reply) != TxResult::Ok || reply.params.size() != 1) return;
+  j.hardware_error_read = true;
+  const uint8_t bits = reply.params[0];
+  const bool news = bits != j.reading.hardware_error;
+  j.reading.hardware_error = bits;
+  if (p2::needs_torque_off(bits) && (j.torque_on || j.off_reason == TorqueOffReason::None)) {
+    torque_off(j, reason_for(bits));
+    ++stats_.faults_torque_off;
+    event(who(j.cfg) + " reports " + p2::describe_hardware_error(bits) + " at " + std::to_string(j.reading.temperature_c) +
+          " C (Hardware Error Status " + hex(bits) + "): torque off");
+  } else if (news && bits != 0) {
+    event(who(j.cfg) + " reports " + p2::describe_hardware_error(bits) + " (Hardware Error Status " + hex(bits) + ")");
+  }
 }
 
 void Driver::refresh_reading(Joint& j) {
@@ -546,10 +728,12 @@ CycleResult Driver::cycle(Clock::time_point now) {
   if (write_goals(carried) == TxResult::IoError) return CycleResult::IoError;
 
   const size_t reads = options_.reads_per_cycle == 0 ? joints_.size() : std::min(options_.reads_per_cycle, joints_.size());
+  const bool sync = bus_.protocol() == Protocol::V2;
+  std::vector<Joint*> due;
   bool degraded = false;
   for (size_t k = 0; k < reads; ++k) {
     // A target that arrived meanwhile takes the next free slot of the bus.
-    if (new_targets_.load()) {
+    if (!sync && new_targets_.load()) {
       apply_pending(bus_.clock().now(), carried);
       if (carried && write_goals(true) == TxResult::IoError) return CycleResult::IoError;
     }
@@ -563,10 +747,21 @@ CycleResult Driver::cycle(Clock::time_point now) {
       }
       j.probe_countdown = options_.vanished_probe_period;
     }
+    if (sync) {
+      due.push_back(&j);  // one SYNC_READ for all, below
+      continue;
+    }
     if (read_state(j) == TxResult::IoError) return CycleResult::IoError;
-    degraded = degraded || !j.responding || j.off_reason == TorqueOffReason::Overheating ||
-               j.off_reason == TorqueOffReason::Overload;
   }
+  if (sync) {
+    // 2.0: a target that arrived during the SYNC_WRITE goes out before the SYNC_READ.
+    if (new_targets_.load()) {
+      apply_pending(bus_.clock().now(), carried);
+      if (carried && write_goals(true) == TxResult::IoError) return CycleResult::IoError;
+    }
+    if (read_states(due) == TxResult::IoError) return CycleResult::IoError;
+  }
+  for (const Joint& j : joints_) degraded = degraded || !j.responding || is_fault(j.off_reason);
   ++stats_.cycles;
   stats_.last_cycle_s = std::chrono::duration<double>(bus_.clock().now() - start).count();
   return degraded ? CycleResult::Degraded : CycleResult::Ok;
@@ -607,9 +802,9 @@ size_t Driver::deactivate() {
     Reply reply;
     bool ok = false;
     for (int attempt = 0; attempt < 3 && !ok; ++attempt) {
-      if (bus_.write_byte(j.cfg.id, reg::kTorqueEnable.address, 0, reply) != TxResult::Ok) continue;
+      if (bus_.write_byte(j.cfg.id, table().torque_enable.address, 0, reply) != TxResult::Ok) continue;
       // Confirm by reading it back (works whatever the status return level, if >= 1).
-      ok = bus_.read(j.cfg.id, reg::kTorqueEnable.address, 1, reply) == TxResult::Ok && reply.params[0] == 0;
+      ok = bus_.read(j.cfg.id, table().torque_enable.address, 1, reply) == TxResult::Ok && reply.params[0] == 0;
     }
     if (ok) ++confirmed;
     j.torque_on = false;
@@ -618,7 +813,7 @@ size_t Driver::deactivate() {
   }
   // Belt and braces: one broadcast for any servo that did not confirm.
   const uint8_t zero[] = {0};
-  (void)bus_.broadcast_write(reg::kTorqueEnable.address, zero);
+  (void)bus_.broadcast_write(table().torque_enable.address, zero);
   return confirmed;
 }
 

@@ -15,6 +15,7 @@
 #include "conbe/hw_dynamixel/error_bits.hpp"
 #include "conbe/hw_dynamixel/latency_timer.hpp"
 #include "conbe/hw_dynamixel/serial_port.hpp"
+#include "conbe/hw_dynamixel/status_error2.hpp"
 #include "conbe/hw_dynamixel/wire_timing.hpp"
 #include "conbe/runtime/node.hpp"
 #include "conbe/runtime/throttled_log.hpp"
@@ -41,7 +42,8 @@ rt::Parameters declare() {
   rt::Parameters p;
   p.text("port", std::string("/dev/ttyUSB0"), "serial device of the RS-485 adapter (or the simulator's pty link)");
   p.number("port_wait_s", 5.0, 0.0, 600.0, "s", "how long to wait for the port to appear (the simulator may start later)");
-  p.number("baud_bps", 1e6, 7343.0, 3e6, "bit/s", "bus speed; Tables 3.1/3.2: 7343 bps .. 1 Mbps");
+  p.integer("protocol", 1, 1, 2, "", "Dynamixel protocol of the bus: 1 (DX-117, RX-64) or 2 (X series); every servo's model must speak it");
+  p.number("baud_bps", 1e6, 7343.0, 4.5e6, "bit/s", "bus speed; Tables 3.1/3.2: 7343 bps .. 1 Mbps; X series up to 4.5 Mbps");
   p.flag("set_latency_timer", true,
          "a USB serial adapter's latency timer above 1 ms is set to 1 ms when this process may (else a warning says how)");
   p.flag("echo", false, "the adapter echoes what it sends (half-duplex without echo cancel): discard it");
@@ -219,6 +221,13 @@ int main(int argc, char** argv) {
     const rt::Parameters& p = node.params();
     // Config: the chain, the joint limits, the policies.
     const std::vector<hw::ServoConfig> servos = hw::parse_servos(p.get_section("servos"));
+    const hw::Protocol protocol = p.get_int("protocol") == 2 ? hw::Protocol::V2 : hw::Protocol::V1;
+    for (size_t k = 0; k < servos.size(); ++k)
+      if (servos[k].model->protocol() != protocol)
+        throw rt::ConfigError(p.file() + ": key 'servos[" + std::to_string(k) + "].model': " +
+                              std::string(servos[k].model->name) + " speaks Protocol " +
+                              std::to_string(hw::protocol_number(servos[k].model->protocol())) + ", but 'protocol' is " +
+                              std::to_string(hw::protocol_number(protocol)));
     std::map<std::string, hw::JointLimits> limits;
     if (const std::string f = p.get_string("joint_limits_file"); !f.empty()) limits = hw::load_joint_limits(p.resolve_path(f));
     for (const hw::ServoConfig& s : servos)
@@ -259,7 +268,7 @@ int main(int argc, char** argv) {
     bo.echo = p.get_bool("echo");
     bo.timeout_margin_s = p.get_double("timeout_margin_s");
     bo.max_retries = static_cast<int>(p.get_int("max_retries"));
-    h.bus = std::make_unique<hw::Bus>(*h.port, bo, h.clock);
+    h.bus = std::make_unique<hw::Bus>(*h.port, bo, h.clock, protocol);
     h.driver = std::make_unique<hw::Driver>(*h.bus, servos, limits, o, [] { return rt::wall_clock_ns(); });
     node.on_stop([&h, &log] { leave_safe(h, log); });
     std::string message;
@@ -267,7 +276,7 @@ int main(int argc, char** argv) {
       throw std::runtime_error("start-up check failed on " + device + ": " + message);
     if (const hw::StartResult r = h.driver->activate(std::chrono::steady_clock::now(), message); r != hw::StartResult::Ok)
       throw std::runtime_error("activation failed on " + device + ": " + message);
-    node.log().info("bus up on ", device, " at ", p.get_double("baud_bps"), " bps: ", servos.size(),
+    node.log().info("bus up on ", device, " at ", p.get_double("baud_bps"), " bps, Protocol ", hw::protocol_number(protocol), ": ", servos.size(),
                     " servos answer with the configured models; torque on, holding their present positions");
 
     if (const std::string f = p.get_string("latency_log"); !f.empty()) {
@@ -323,7 +332,7 @@ int main(int argc, char** argv) {
       js.header().frame_id("conbe");
       joint_pub.publish(js);
     });
-    node.every(hw::to_duration(1.0 / p.get_double("servo_states_rate_hz")), [&h, servo_pub] {
+    node.every(hw::to_duration(1.0 / p.get_double("servo_states_rate_hz")), [&h, servo_pub, protocol] {
       conbe_msgs::msg::ServoStates ss;
       {
         std::lock_guard lock(h.mutex);
@@ -335,7 +344,9 @@ int main(int argc, char** argv) {
           s.temperature_c(r.temperature_c);
           s.voltage_v(r.voltage_v);
           s.load_ratio(r.load_ratio);
-          s.error_bits(r.error_bits);
+          // 2.0: the hardware error status, whose input voltage (0), overheating (2) and overload (5)
+          // bits are where Protocol 1.0's error byte has them.
+          s.error_bits(protocol == hw::Protocol::V1 ? r.error_bits : r.hardware_error);
           s.torque_enabled(r.torque_enabled);
           s.responding(r.responding);
           s.timeouts(r.counters.timeouts);
@@ -351,7 +362,7 @@ int main(int argc, char** argv) {
       servo_pub.publish(ss);
     });
     // Diagnostics (1 Hz heartbeat of the runtime) and the event log.
-    node.every(std::chrono::milliseconds(200), [&h, &node] {
+    node.every(std::chrono::milliseconds(200), [&h, &node, protocol] {
       std::vector<std::string> events;
       std::vector<hw::JointReading> readings;
       hw::DriverStats st;
@@ -380,7 +391,12 @@ int main(int argc, char** argv) {
         node.set_value(k + "temperature_c", r.temperature_c);
         node.set_value(k + "voltage_v", r.voltage_v);
         node.set_value(k + "load_ratio", r.load_ratio);
-        node.set_value(k + "error_bits", hw::describe_error_bits(r.error_bits));
+        if (protocol == hw::Protocol::V1) {
+          node.set_value(k + "error_bits", hw::describe_error_bits(r.error_bits));
+        } else {
+          node.set_value(k + "status_error", hw::p2::describe_status_error(r.error_bits));
+          node.set_value(k + "hardware_error", hw::p2::describe_hardware_error(r.hardware_error));
+        }
         node.set_value(k + "torque", r.torque_enabled ? std::string("on") : std::string("off: ") + hw::to_string(r.torque_off_reason));
         node.set_value(k + "responding", r.responding ? "yes" : "no");
         node.set_value(k + "timeouts", static_cast<double>(r.counters.timeouts));
@@ -388,8 +404,7 @@ int main(int argc, char** argv) {
         node.set_value(k + "error_replies", static_cast<double>(r.counters.error_replies));
         node.set_value(k + "retries", static_cast<double>(r.counters.retries));
         gone += r.responding ? 0 : 1;
-        faulted += (r.torque_off_reason == hw::TorqueOffReason::Overheating ||
-                    r.torque_off_reason == hw::TorqueOffReason::Overload) ? 1 : 0;
+        faulted += hw::is_fault(r.torque_off_reason) ? 1 : 0;
       }
       node.set_value("cycles", static_cast<double>(st.cycles));
       node.set_value("last_cycle_ms", st.last_cycle_s * 1e3);
@@ -417,7 +432,7 @@ int main(int argc, char** argv) {
 
     h.thread = std::thread(cycle_loop, std::ref(h), p.get_double("cycle_rate_hz"),
                            static_cast<int>(p.get_int("rt_priority")), std::cref(log));
-  }, conbe::rt::NodeOptions::described("The only process that opens the Dynamixel bus (Protocol 1.0): joint_targets -> SYNC_WRITE, joint_states, diagnostics"));
+  }, conbe::rt::NodeOptions::described("The only process that opens the Dynamixel bus (Protocol 1.0 or 2.0): joint_targets -> SYNC_WRITE, joint_states, diagnostics"));
 
   // The Node is gone; its stop hook has normally left the arm safe already (this covers a setup
   // that failed after activation).
@@ -425,7 +440,7 @@ int main(int argc, char** argv) {
   if (h.driver) {
     const hw::BusTotals& t = h.bus->totals();
     const hw::DriverStats s = h.driver->stats();
-    log.info("bus totals: cycles=", s.cycles, " requests=", t.requests, " sync_writes=", t.sync_writes,
+    log.info("bus totals: cycles=", s.cycles, " requests=", t.requests, " sync_writes=", t.sync_writes, " sync_reads=", t.sync_reads,
              " timeouts=", t.timeouts, " checksum_errors=", t.checksum_errors, " error_replies=", t.error_replies,
              " retries=", t.retries, " stray_replies=", t.stray_replies, " io_errors=", t.io_errors,
              " targets_accepted=", s.targets_accepted, " targets_rejected=", s.targets_rejected,

@@ -24,6 +24,7 @@ const char* to_string(EncodeResult r) {
     case EncodeResult::BadId: return "bad id";
     case EncodeResult::TooManyParams: return "too many parameters";
     case EncodeResult::BadLength: return "bad length";
+    case EncodeResult::Unsupported: return "not in this protocol";
   }
   return "?";
 }

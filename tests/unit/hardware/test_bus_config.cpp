@@ -33,7 +33,7 @@ TEST(HwBusConfig, DefaultFilesParse) {
 
 TEST(HwBusConfig, ErrorsNameFileLineAndKey) {
   EXPECT_EQ(error_of("servos:\n  - {joint: a, id: 1, model: AX-12}\n"),
-            "hw.yaml:2: key 'servos[0].model': expected one of DX-117, RX-64, got 'AX-12'");
+            "hw.yaml:2: key 'servos[0].model': expected one of DX-117, RX-64, XM430-W350, XL430-W250, XM540-W270, XH430-W350, got 'AX-12'");
   EXPECT_EQ(error_of("servos:\n  - {joint: a, id: 300, model: DX-117}\n"),
             "hw.yaml:2: key 'servos[0].id': expected an integer in [0, 253], got '300'");
   EXPECT_EQ(error_of("servos:\n  - {joint: a, id: 1, model: DX-117}\n  - {joint: b, id: 1, model: DX-117}\n"),

@@ -1,11 +1,15 @@
 #pragma once
-// The bus component's logic, in the shape of a ros2_control SystemInterface (style.md):
-//   configure()  ping every id, check its model number, read its angle limits and status return
-//                level, set its return delay;
+// The bus component's logic, in the shape of a ros2_control SystemInterface (style.md), for either
+// protocol (the bus's; each servo's model must speak it):
+//   configure()  ping every id, check its model number, read its status return level and angle
+//                (position) limits, set its return delay; on Protocol 2.0 also its operating mode
+//                (position or extended position) and its hardware error status (refused, by bit);
 //   activate()   torque on softly: the first goal is the present position (a servo outside its
-//                joint's limits is refused, or brought in at the creep speed);
-//   cycle()      SYNC_WRITE the clamped goals, READ present states round-robin (a target that arrives
-//                meanwhile goes out in the next free slot, before the next READ), watchdog, faults;
+//                joint's limits is refused, or brought in at the creep speed), and the torque goes on
+//                only once the goal read back equals it;
+//   cycle()      SYNC_WRITE the clamped goals, then the present states: 1.0 a READ per servo
+//                round-robin (a target that arrives meanwhile goes out in the next free slot, before
+//                the next READ), 2.0 one SYNC_READ of every servo due; watchdog, faults;
 //   deactivate() torque off every servo (after an optional park).
 // Time comes in as arguments and through the bus's BusClock (steady in production, simulated in
 // tests: the park loop's waits and the cycle's own timing), plus a wall-clock function for latency
@@ -14,8 +18,9 @@
 // Safety, in order: a target with a NaN/inf is refused whole; every position is clamped to the
 // intersection of joints.yaml, the bus config's own limits and the servo's angle-limit registers,
 // then to 0..1023 ticks; speeds to the joint's maximum; torque ratios to the servo's ceiling.
-// Overheating/overload -> that servo's torque off (it stays off). Checksum/instruction errors -> the
-// bus retries a bounded number of times. Timeouts are counted; after `vanish_after_timeouts` in a
+// Overheating/overload (2.0: the alert bit, then Hardware Error Status read: overheating, overload,
+// electrical shock, encoder or hall sensor) -> that servo's torque off (it stays off).
+// Checksum/instruction errors -> the bus retries a bounded number of times. Timeouts are counted; after `vanish_after_timeouts` in a
 // row a servo is reported gone, its joint held (its goal frozen) while the rest go on, and it is
 // probed only every `vanished_probe_period` cycles until it answers again.
 
@@ -93,14 +98,23 @@ enum class TargetResult : uint8_t {
   return r == TargetResult::Accepted || r == TargetResult::Clamped;
 }
 
-enum class StartResult : uint8_t { Ok, NoReply, WrongModel, BadLimits, BusError, OutsideLimits };
+enum class StartResult : uint8_t { Ok, NoReply, WrongModel, BadLimits, BusError, OutsideLimits, WrongMode, HardwareError };
 [[nodiscard]] const char* to_string(StartResult r);
 
 enum class CycleResult : uint8_t { Ok, Degraded /* a servo vanished or faulted */, IoError };
 
 /// Why a servo's torque is off.
-enum class TorqueOffReason : uint8_t { None, NotActive, Watchdog, Overheating, Overload, Shutdown };
+enum class TorqueOffReason : uint8_t {
+  None, NotActive, Watchdog, Overheating, Overload, Shutdown,
+  ElectricalShock,  // 2.0 hardware error status bit 4
+  HardwareError,    // 2.0: motor encoder or hall sensor
+};
 [[nodiscard]] const char* to_string(TorqueOffReason r);
+/// The servo turned itself off, or had to be: its torque stays off (no target, no reopen revives it).
+[[nodiscard]] constexpr bool is_fault(TorqueOffReason r) {
+  return r == TorqueOffReason::Overheating || r == TorqueOffReason::Overload || r == TorqueOffReason::ElectricalShock ||
+         r == TorqueOffReason::HardwareError;
+}
 
 /// What the driver knows of one joint (SI, joint space).
 struct JointReading {
@@ -113,7 +127,8 @@ struct JointReading {
   double load_ratio = 0.0;
   double voltage_v = 0.0;
   double temperature_c = 0.0;
-  uint8_t error_bits = 0;
+  uint8_t error_bits = 0;       // the last status error byte (1.0 error bits; 2.0 error number | alert)
+  uint8_t hardware_error = 0;   // 2.0: Hardware Error Status (70), read when the alert bit is set
   bool torque_enabled = false;
   bool creeping = false;       // started outside its limits, coming in at the creep speed
   TorqueOffReason torque_off_reason = TorqueOffReason::NotActive;
@@ -135,6 +150,7 @@ struct DriverStats {
   uint64_t faults_torque_off = 0;
   uint64_t vanish_events = 0;
   uint64_t late_answers = 0;   // timeouts in a row, but a PING with the start-up margin was answered
+  uint64_t sync_reads = 0;     // 2.0: SYNC_READs of the present states
   double last_cycle_s = 0.0;
 };
 
@@ -188,6 +204,8 @@ class Driver {
     bool watchdog_tripped = false;
     bool creeping = false;        // outside its limits since start-up: goals at most creep_units fast
     uint16_t creep_units = 1;
+    std::optional<uint16_t> torque_written;  // 2.0: the goal PWM the servo has (outside the goal block)
+    bool hardware_error_read = false;        // 2.0: Hardware Error Status read since the alert came
     JointReading reading;
   };
   struct Pending {
@@ -195,12 +213,26 @@ class Driver {
     Goal goal;
   };
 
-  [[nodiscard]] double servo_to_joint_rad(const Joint& j, uint16_t ticks) const;
+  [[nodiscard]] double servo_to_joint_rad(const Joint& j, int32_t ticks) const;
+  [[nodiscard]] const ControlTableLayout& table() const { return layout_for(bus_.protocol()); }
   [[nodiscard]] uint16_t joint_to_ticks(const Joint& j, double joint_rad) const;
   void apply_pending(Clock::time_point now, bool& carried_new_target);
   [[nodiscard]] TxResult write_goals(bool carried_new_target);
   void check_watchdog(Clock::time_point now);
   [[nodiscard]] TxResult read_state(Joint& j);
+  /// What a READ (or this servo's part of a SYNC_READ) of the state block said.
+  void take_state(Joint& j, TxResult r, const Reply& reply);
+  /// 2.0: one SYNC_READ of the state block for `due`.
+  [[nodiscard]] TxResult read_states(const std::vector<Joint*>& due);
+  /// 2.0: the alert bit was set: read Hardware Error Status and act on it.
+  void check_hardware_error(Joint& j);
+  /// Reads the goal back until it is `j.goal`'s position (rewriting it if not), a few times.
+  [[nodiscard]] bool goal_confirmed(Joint& j);
+  /// 2.0: the goal PWM of the joints whose torque ratio changed (it is outside the goal block).
+  [[nodiscard]] TxResult write_torque_limits();
+  [[nodiscard]] StartResult configure_joint(Joint& j, std::string& message);
+  /// 2.0: the status says the instruction was not carried out (an error number).
+  [[nodiscard]] bool refused(const Reply& reply) const;
   [[nodiscard]] bool answers_with_wide_margin(Joint& j);
   void torque_off(Joint& j, TorqueOffReason why);
   [[nodiscard]] bool torque_on(Joint& j);

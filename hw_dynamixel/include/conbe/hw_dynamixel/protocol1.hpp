@@ -36,6 +36,7 @@ enum class EncodeResult : uint8_t {
   BadId,           // not 0..253 (or broadcast where broadcast is allowed)
   TooManyParams,   // LEN would exceed 250
   BadLength,       // READ of 0 bytes, SYNC_WRITE entry of the wrong size, ...
+  Unsupported,     // the protocol has no such instruction (SYNC_READ on Protocol 1.0)
 };
 [[nodiscard]] const char* to_string(EncodeResult r);
 
