@@ -46,6 +46,12 @@ uint8_t SimServo::status_v2(uint8_t error_number) const {
   return static_cast<uint8_t>(error_number | (table_[xreg::kHardwareErrorStatus.address] != 0 ? p2::kAlertBit : 0));
 }
 
+void SimServo::set_temperature_c(double c) {
+  temperature_c_ = c;
+  sync_registers();
+  if (v2()) latch_hardware_errors();  // the firmware's check runs at once, not at the next step
+}
+
 void SimServo::inject_hardware_error(uint8_t bits) {
   if (!v2()) return;
   table_[xreg::kHardwareErrorStatus.address] |= bits;

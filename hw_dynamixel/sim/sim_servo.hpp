@@ -57,10 +57,7 @@ class SimServo {
   /// The error byte of a status answering an instruction with a broken checksum/CRC.
   [[nodiscard]] uint8_t checksum_error() const;
   /// Forces the temperature (fault injection); its register follows at once, not at the next step.
-  void set_temperature_c(double c) {
-    temperature_c_ = c;
-    sync_registers();
-  }
+  void set_temperature_c(double c);
   /// 2.0: a hardware fault the physics does not produce (electrical shock, encoder): latched as the
   /// firmware does, torque off.
   void inject_hardware_error(uint8_t bits);

@@ -21,12 +21,13 @@ class SimTransport final : public Transport {
     ++writes_;
     const bool late = late_ && late_(bytes);
     Bytes sent(bytes.begin(), bytes.end());
+    const Bytes request = sent;
     if (corrupt_ > 0 && !sent.empty()) {
       --corrupt_;
       sent.back() ^= 0x01;  // its checksum: the line flipped a bit
     }
     for (const sim::Outgoing& o : bus_.receive(sent, clock_.now()))
-      if (!late) rx_.insert(rx_.end(), o.bytes.begin(), o.bytes.end());
+      if (!late && !(late_reply_ && late_reply_(request, o.bytes))) rx_.insert(rx_.end(), o.bytes.begin(), o.bytes.end());
     if (hook_ && writes_ == hook_at_) hook_();
     return IoResult::Ok;
   }
@@ -51,6 +52,10 @@ class SimTransport final : public Transport {
   /// Requests for which `late` is true get their reply after every deadline (never, here): a servo
   /// that is there but answers late, as on a loaded host.
   void late_replies_for(std::function<bool(std::span<const uint8_t> request)> late) { late_ = std::move(late); }
+  /// The same, reply by reply (one servo's part of a SYNC_READ).
+  void late_replies_when(std::function<bool(std::span<const uint8_t> request, std::span<const uint8_t> reply)> late) {
+    late_reply_ = std::move(late);
+  }
 
  private:
   sim::SimBus& bus_;
@@ -61,6 +66,7 @@ class SimTransport final : public Transport {
   int corrupt_ = 0;
   std::function<void()> hook_;
   std::function<bool(std::span<const uint8_t>)> late_;
+  std::function<bool(std::span<const uint8_t>, std::span<const uint8_t>)> late_reply_;
 };
 
 }  // namespace conbe::hw::testing
