@@ -139,6 +139,18 @@ Driver::Joint* Driver::find_joint(const std::string& name) {
   return nullptr;
 }
 
+TxResult Driver::startup_read(uint8_t id, uint16_t address, uint16_t length, Reply& reply) {
+  // Start-up is not time-critical, and one lost or corrupted reply must not fail it (nor a refusal
+  // on 2.0, whose error status carries no data): each READ is tried ping_attempts times, as the PING.
+  TxResult r = TxResult::Timeout;
+  for (int attempt = 0; attempt < std::max(1, options_.ping_attempts); ++attempt) {
+    r = bus_.read(id, address, length, reply);
+    if (r == TxResult::IoError || (r == TxResult::Ok && !refused(reply))) return r;
+    if (r == TxResult::Ok) r = TxResult::ServoError;
+  }
+  return r;
+}
+
 bool Driver::refused(const Reply& reply) const {
   // 1.0's error bits report the servo's state as much as the instruction's fate: only 2.0's error
   // number says "not done".
@@ -192,7 +204,7 @@ StartResult Driver::configure_joint(Joint& j, std::string& message) {
     message = who(c) + " does not answer PING (" + to_string(r) + "): check power, wiring, id, baud rate and protocol";
     return r == TxResult::IoError ? StartResult::BusError : StartResult::NoReply;
   }
-  if (bus_.read(c.id, t.model_number.address, t.model_number.size, reply) != TxResult::Ok) {
+  if (startup_read(c.id, t.model_number.address, t.model_number.size, reply) != TxResult::Ok) {
     message = who(c) + ": cannot read its model number";
     return StartResult::NoReply;
   }
@@ -211,14 +223,14 @@ StartResult Driver::configure_joint(Joint& j, std::string& message) {
               std::to_string(c.model->model_number) + "): refusing to drive it";
     return StartResult::WrongModel;
   }
-  if (bus_.read(c.id, t.status_return_level.address, 1, reply) != TxResult::Ok) {
+  if (startup_read(c.id, t.status_return_level.address, 1, reply) != TxResult::Ok) {
     message = who(c) + ": cannot read its status return level";
     return StartResult::NoReply;
   }
   bus_.set_status_return_level(c.id, reply.params[0]);
   bool position_limits_apply = true;
   if (t.operating_mode.exists()) {
-    if (bus_.read(c.id, t.operating_mode.address, 1, reply) != TxResult::Ok) {
+    if (startup_read(c.id, t.operating_mode.address, 1, reply) != TxResult::Ok) {
       message = who(c) + ": cannot read its operating mode";
       return StartResult::NoReply;
     }
@@ -233,7 +245,7 @@ StartResult Driver::configure_joint(Joint& j, std::string& message) {
     position_limits_apply = mode == xreg::kPositionMode;
   }
   if (t.hardware_error_status.exists()) {
-    if (bus_.read(c.id, t.hardware_error_status.address, 1, reply) != TxResult::Ok) {
+    if (startup_read(c.id, t.hardware_error_status.address, 1, reply) != TxResult::Ok) {
       message = who(c) + ": cannot read its hardware error status";
       return StartResult::NoReply;
     }
@@ -248,7 +260,7 @@ StartResult Driver::configure_joint(Joint& j, std::string& message) {
   // Angle (position) limits: one READ spanning both registers.
   const uint16_t from = std::min(t.min_position_limit.address, t.max_position_limit.address);
   const Block span{from, static_cast<uint16_t>(std::max(t.min_position_limit.end(), t.max_position_limit.end()) - from)};
-  if (const TxResult rr = bus_.read(c.id, span.address, span.length, reply); rr != TxResult::Ok) {
+  if (const TxResult rr = startup_read(c.id, span.address, span.length, reply); rr != TxResult::Ok) {
     message = who(c) + ": cannot read its angle limits (" + to_string(rr) + ")";
     return StartResult::NoReply;
   }
@@ -278,14 +290,17 @@ StartResult Driver::configure_joint(Joint& j, std::string& message) {
   }
   // Return delay: read, and written only when it differs (on 2.0 it is EEPROM, writable only with
   // the torque off: a re-run after a reopened port finds it set already).
-  if (bus_.read(c.id, t.return_delay.address, 1, reply) != TxResult::Ok) {
+  if (startup_read(c.id, t.return_delay.address, 1, reply) != TxResult::Ok) {
     message = who(c) + ": cannot read its return delay";
     return StartResult::NoReply;
   }
   uint8_t delay_units = reply.params[0];
   if (options_.return_delay_s && ServoModel::return_delay_units(*options_.return_delay_s) != delay_units) {
     delay_units = ServoModel::return_delay_units(*options_.return_delay_s);
-    if (bus_.write_byte(c.id, t.return_delay.address, delay_units, reply) != TxResult::Ok || refused(reply)) {
+    bool written = false;
+    for (int attempt = 0; attempt < std::max(1, options_.ping_attempts) && !written; ++attempt)
+      written = bus_.write_byte(c.id, t.return_delay.address, delay_units, reply) == TxResult::Ok && !refused(reply);
+    if (!written) {
       message = who(c) + ": cannot set its return delay";
       return StartResult::NoReply;
     }
@@ -302,9 +317,12 @@ StartResult Driver::activate(Clock::time_point now, std::string& message) {
   // the reading's resolution) it is refused, or brought in at the creep speed: never at full speed.
   std::vector<std::string> creep_events;
   for (Joint& j : joints_) {
-    if (read_state(j) != TxResult::Ok) {
+    TxResult r = TxResult::Timeout;
+    for (int attempt = 0; attempt < std::max(1, options_.ping_attempts) && r != TxResult::Ok && r != TxResult::IoError; ++attempt)
+      r = read_state(j);
+    if (r != TxResult::Ok) {
       message = who(j.cfg) + ": cannot read its present position";
-      return StartResult::NoReply;
+      return r == TxResult::IoError ? StartResult::BusError : StartResult::NoReply;
     }
     const double p = j.reading.position_rad, tol = j.cfg.model->rad_per_tick();
     const bool outside = p < j.limits.min_rad - tol || p > j.limits.max_rad + tol;

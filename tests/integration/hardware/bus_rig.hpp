@@ -1,7 +1,9 @@
 #pragma once
 // A simulated bus for one test: conbe-dxl-sim on a pty (its registers dumped as JSON), and
-// conbe-hw-dynamixel driving it from bringup/config/hw_dynamixel.yaml, plus a DDS node in the test
-// process to publish joint targets.
+// conbe-hw-dynamixel driving it from bringup/config/hw_dynamixel.yaml (Protocol 1.0: DX-117, RX-64)
+// or hw_dynamixel_x.yaml (Protocol 2.0: the X series), plus a DDS node in the test process to
+// publish joint targets.
+#include "conbe/hw_dynamixel/control_table.hpp"
 
 #include "conbe/runtime/node.hpp"
 #include "conbe/runtime/time.hpp"
@@ -27,12 +29,16 @@ inline std::string source(const std::string& rel) { return std::string(CONBE_SOU
 
 class BusRig {
  public:
-  /// `sim_yaml` is appended to a dxl_sim.yaml pointing at the default chain.
-  explicit BusRig(const std::string& sim_yaml = "", std::vector<std::string> sim_args = {}) {
+  /// `sim_yaml` is appended to a dxl_sim.yaml pointing at the protocol's shipped chain.
+  explicit BusRig(hw::Protocol protocol, const std::string& sim_yaml = "", std::vector<std::string> sim_args = {})
+      : bus_config_(source(protocol == hw::Protocol::V1 ? "bringup/config/hw_dynamixel.yaml"
+                                                         : "bringup/config/hw_dynamixel_x.yaml")) {
     link_ = dir_.file("bus");
     dump_ = dir_.file("sim.json");
-    const std::string cfg = dir_.write("dxl_sim.yaml", "bus_config: " + source("bringup/config/hw_dynamixel.yaml") +
-                                                           "\nbaud_bps: 1000000\nwire_timing: true\n" + sim_yaml + "\n");
+    // The X series runs at 12 V (the XL430-W250 reports an input voltage error above 14 V).
+    const std::string supply = protocol == hw::Protocol::V1 ? "" : "physics: {supply_v: 12.0}\n";
+    const std::string cfg = dir_.write("dxl_sim.yaml", "bus_config: " + bus_config_ +
+                                                           "\nbaud_bps: 1000000\nwire_timing: true\n" + supply + sim_yaml + "\n");
     std::vector<std::string> argv = {bin("conbe-dxl-sim"), "--config", cfg, "--link", link_, "--dump", dump_,
                                      "--dump-period", "0.05"};
     argv.insert(argv.end(), sim_args.begin(), sim_args.end());
@@ -47,8 +53,7 @@ class BusRig {
 
   /// Starts conbe-hw-dynamixel with name:=value overrides.
   Process& start_hw(std::vector<std::string> overrides = {}, bool expect_up = true) {
-    std::vector<std::string> argv = {bin("conbe-hw-dynamixel"), "--params", source("bringup/config/hw_dynamixel.yaml"),
-                                     "port:=" + link_};
+    std::vector<std::string> argv = {bin("conbe-hw-dynamixel"), "--params", bus_config_, "port:=" + link_};
     argv.insert(argv.end(), overrides.begin(), overrides.end());
     hw_ = std::make_unique<Process>(argv);
     if (expect_up) {
@@ -138,6 +143,7 @@ class BusRig {
   }
 
  private:
+  std::string bus_config_;
   TempDir dir_;
   std::string link_, dump_;
   std::unique_ptr<Process> sim_;
@@ -147,7 +153,7 @@ class BusRig {
   std::map<std::string, rt::Publisher<conbe_msgs::msg::JointTargets>> pubs_;
 };
 
-/// One DX-117 tick in rad (300 deg / 1023).
+/// One DX-117 tick in rad (300 deg / 1023); an X-series tick (360 deg / 4096) is smaller.
 inline constexpr double kTickRad = 300.0 * 3.14159265358979323846 / 180.0 / 1023.0;
 
 /// Parses "key=value" from the hardware's exit summary line.

@@ -1,5 +1,7 @@
 // conbe-hw-dynamixel against conbe-dxl-sim over a real pty (issue 7): start-up checks, clamping,
-// NaN, watchdog, faults, torque off on shutdown, all proved by the simulator's registers.
+// NaN, watchdog, faults, torque off on shutdown, all proved by the simulator's registers. Every test
+// runs on both shipped chains (HwBus/Protocol1: hw_dynamixel.yaml, DX-117 and RX-64; Protocol2:
+// hw_dynamixel_x.yaml, the X series); HwBusV2 holds what only Protocol 2.0 has.
 #include "bus_rig.hpp"
 #include "conbe/hw_dynamixel/bus_config.hpp"
 
@@ -11,42 +13,70 @@
 using namespace conbe::testing;
 using namespace std::chrono_literals;
 
+namespace hw = conbe::hw;
+
+class HwBus : public ::testing::TestWithParam<hw::Protocol> {
+ protected:
+  bool v1() const { return GetParam() == hw::Protocol::V1; }
+  /// The model of a servo of the shipped chain, by joint.
+  std::string model(const std::string& joint) const {
+    for (const hw::ServoConfig& s : hw::load_servos(
+             source(v1() ? "bringup/config/hw_dynamixel.yaml" : "bringup/config/hw_dynamixel_x.yaml")))
+      if (s.joint == joint) return std::string(s.model->name);
+    ADD_FAILURE() << "no joint " << joint;
+    return "";
+  }
+};
+
+INSTANTIATE_TEST_SUITE_P(Protocols, HwBus, ::testing::Values(hw::Protocol::V1, hw::Protocol::V2),
+                         [](const ::testing::TestParamInfo<hw::Protocol>& i) {
+                           return "Protocol" + std::to_string(hw::protocol_number(i.param));
+                         });
+
 namespace {
 const std::vector<std::string> kJoints = {"arm_joint1", "arm_joint2", "arm_joint3", "arm_joint4", "arm_joint5",
                                           "arm_joint6", "arm_joint7", "head_yaw",   "head_pitch"};
 }
 
-TEST(HwBus, StartUpRefusesAWrongModelWithAClearMessage) {
-  BusRig rig("model_number_overrides: [{id: 3, model_number: 64}]");
+TEST_P(HwBus, StartUpRefusesAWrongModelWithAClearMessage) {
+  BusRig rig(GetParam(), v1() ? "model_number_overrides: [{id: 3, model_number: 64}]"
+                              : "model_number_overrides: [{id: 3, model_number: 1060}]");
   Process& hw = rig.start_hw({}, false);
   const auto code = hw.wait(20s);
   ASSERT_TRUE(code.has_value()) << hw.output();
   EXPECT_NE(*code, 0);
-  EXPECT_NE(hw.output().find("servo id 3 (arm_joint3) reports model number 64 (RX-64), but the config says DX-117 "
-                             "(model number 117): refusing to drive it"),
+  EXPECT_NE(hw.output().find(v1() ? "servo id 3 (arm_joint3) reports model number 64 (RX-64), but the config says "
+                                    "DX-117 (model number 117): refusing to drive it"
+                                  : "servo id 3 (arm_joint3) reports model number 1060 (XL430-W250), but the config "
+                                    "says XM430-W350 (model number 1020): refusing to drive it"),
             std::string::npos)
       << hw.output();
   // Nothing was powered: no servo has its torque on.
   for (const auto& s : rig.servos()) EXPECT_EQ(s["torque_enable"], 0) << s["id"];
 }
 
-TEST(HwBus, StartUpRefusesAMissingServo) {
-  BusRig rig("faults: {vanish_id: 9, vanish_at_s: 0}");
+TEST_P(HwBus, StartUpRefusesAMissingServo) {
+  BusRig rig(GetParam(), "faults: {vanish_id: 9, vanish_at_s: 0}");
   Process& hw = rig.start_hw({}, false);
   const auto code = hw.wait(30s);
   ASSERT_TRUE(code.has_value());
   EXPECT_NE(*code, 0);
-  EXPECT_NE(hw.output().find("servo id 9 (head_pitch, DX-117) does not answer PING"), std::string::npos) << hw.output();
+  EXPECT_NE(hw.output().find("servo id 9 (head_pitch, " + model("head_pitch") + ") does not answer PING"),
+            std::string::npos)
+      << hw.output();
 }
 
-TEST(HwBus, StartUpRefusesAServoOutsideItsJointsLimitsNamingItsPositionAndLimits) {
+TEST_P(HwBus, StartUpRefusesAServoOutsideItsJointsLimitsNamingItsPositionAndLimits) {
   // joints.yaml: arm_joint1 in [-1.57, 1.57]; it rests at 1.9 rad. Today's default is to refuse.
-  BusRig rig("initial_rad: [{id: 1, rad: 1.9}]");
+  BusRig rig(GetParam(), "initial_rad: [{id: 1, rad: 1.9}]");
   Process& hw = rig.start_hw({}, false);
   const auto code = hw.wait(20s);
   ASSERT_TRUE(code.has_value()) << hw.output();
   EXPECT_NE(*code, 0);
-  EXPECT_NE(hw.output().find("arm_joint1 (servo id 1) is at 1.899 rad"), std::string::npos) << hw.output();  // 1.9 in ticks
+  // 1.9 rad in ticks: 1.899 on 1.0, 1.901 on 2.0.
+  EXPECT_NE(hw.output().find(v1() ? "arm_joint1 (servo id 1) is at 1.899 rad" : "arm_joint1 (servo id 1) is at 1.901 rad"),
+            std::string::npos)
+      << hw.output();
   EXPECT_NE(hw.output().find("outside its limits [-1.570, 1.570] rad: refusing to start"), std::string::npos)
       << hw.output();
   for (const auto& s : rig.servos()) {
@@ -55,8 +85,8 @@ TEST(HwBus, StartUpRefusesAServoOutsideItsJointsLimitsNamingItsPositionAndLimits
   }
 }
 
-TEST(HwBus, StartUpSetsReturnDelayAndTorqueOnSoftlyAtThePresentPosition) {
-  BusRig rig("initial_rad: [{id: 1, rad: 0.5}, {id: 8, rad: -0.4}]");
+TEST_P(HwBus, StartUpSetsReturnDelayAndTorqueOnSoftlyAtThePresentPosition) {
+  BusRig rig(GetParam(), "initial_rad: [{id: 1, rad: 0.5}, {id: 8, rad: -0.4}]");
   rig.start_hw();
   ASSERT_TRUE(rig.wait_dump([](const nlohmann::json& d) {
     for (const auto& s : d["servos"]) if (s["torque_enable"] != 1) return false;
@@ -72,8 +102,8 @@ TEST(HwBus, StartUpSetsReturnDelayAndTorqueOnSoftlyAtThePresentPosition) {
   EXPECT_NEAR(rig.servo("head_yaw")["goal_joint_rad"].get<double>(), -0.4, kTickRad);
 }
 
-TEST(HwBus, TargetsBeyondTheLimitsNeverReachTheBus) {
-  BusRig rig;
+TEST_P(HwBus, TargetsBeyondTheLimitsNeverReachTheBus) {
+  BusRig rig(GetParam());
   rig.start_hw({"watchdog_timeout_s:=1000"});  // one target per joint here: no watchdog hold
   // joints.yaml: arm_joint1 in [-1.57, 1.57], head_pitch in [-0.50, 0.60], arm_joint7 in [0, 1].
   rig.publish("arm", {"arm_joint1", "arm_joint7"}, {3.0, -2.0}, 1);
@@ -106,8 +136,8 @@ TEST(HwBus, TargetsBeyondTheLimitsNeverReachTheBus) {
   }
 }
 
-TEST(HwBus, NanTargetsAreRejectedWhole) {
-  BusRig rig;
+TEST_P(HwBus, NanTargetsAreRejectedWhole) {
+  BusRig rig(GetParam());
   Process& hw = rig.start_hw();
   rig.publish("arm", {"arm_joint2", "arm_joint3"}, {0.3, 0.2}, 1);
   ASSERT_TRUE(rig.wait_dump([](const nlohmann::json& d) {
@@ -125,8 +155,8 @@ TEST(HwBus, NanTargetsAreRejectedWhole) {
   EXPECT_EQ(summary_value(hw.output(), "targets_rejected"), 2) << hw.output();
 }
 
-TEST(HwBus, WatchdogTorqueOffWhenTargetsStop) {
-  BusRig rig;
+TEST_P(HwBus, WatchdogTorqueOffWhenTargetsStop) {
+  BusRig rig(GetParam());
   Process& hw = rig.start_hw({"watchdog_action:=torque_off", "watchdog_timeout_s:=0.5"});
   // Head targets keep coming; arm targets stop after one message.
   rig.publish("arm", {"arm_joint1"}, {0.2}, 1);
@@ -150,8 +180,8 @@ TEST(HwBus, WatchdogTorqueOffWhenTargetsStop) {
   }, 3s));
 }
 
-TEST(HwBus, WatchdogHoldStopsWhereItIs) {
-  BusRig rig;
+TEST_P(HwBus, WatchdogHoldStopsWhereItIs) {
+  BusRig rig(GetParam());
   Process& hw = rig.start_hw({"watchdog_action:=hold", "watchdog_timeout_s:=0.3"});
   rig.publish("arm", {"arm_joint4"}, {2.0}, 1);  // a long move at 1 rad/s (joints.yaml)
   ASSERT_TRUE(hw.wait_for_output("arm_joint4: no target for", 3s)) << hw.output();
@@ -162,8 +192,8 @@ TEST(HwBus, WatchdogHoldStopsWhereItIs) {
   EXPECT_NEAR(s["goal_joint_rad"].get<double>(), s["present_joint_rad"].get<double>(), 0.1);
 }
 
-TEST(HwBus, TorqueOffOnShutdown) {
-  BusRig rig;
+TEST_P(HwBus, TorqueOffOnShutdown) {
+  BusRig rig(GetParam());
   Process& hw = rig.start_hw();
   rig.publish("arm", {"arm_joint1"}, {0.4}, 1);
   ASSERT_TRUE(rig.wait_dump([](const nlohmann::json& d) {
@@ -179,8 +209,8 @@ TEST(HwBus, TorqueOffOnShutdown) {
   for (const auto& s : rig.servos()) EXPECT_EQ(s["torque_enable"], 0) << s["id"];
 }
 
-TEST(HwBus, ParkThenTorqueOffOnSigint) {
-  BusRig rig("initial_rad: [{id: 4, rad: 0.0}]");
+TEST_P(HwBus, ParkThenTorqueOffOnSigint) {
+  BusRig rig(GetParam(), "initial_rad: [{id: 4, rad: 0.0}]");
   Process& hw = rig.start_hw({"shutdown_action:=park"});
   hw.signal(SIGINT);
   const auto code = hw.wait(15s);
@@ -194,8 +224,8 @@ TEST(HwBus, ParkThenTorqueOffOnSigint) {
   EXPECT_EQ(s["torque_enable"], 0);
 }
 
-TEST(HwBus, OverheatingTurnsThatServoOffAndTheRestGoOn) {
-  BusRig rig("faults: {overheat_id: 4, overheat_at_s: 2.0}");
+TEST_P(HwBus, OverheatingTurnsThatServoOffAndTheRestGoOn) {
+  BusRig rig(GetParam(), "faults: {overheat_id: 4, overheat_at_s: 2.0}");
   Process& hw = rig.start_hw();
   ASSERT_TRUE(hw.wait_for_output("reports overheating", 10s)) << hw.output();
   EXPECT_NE(hw.output().find("torque off"), std::string::npos);
@@ -212,10 +242,11 @@ TEST(HwBus, OverheatingTurnsThatServoOffAndTheRestGoOn) {
   EXPECT_TRUE(hw.running());
 }
 
-TEST(HwBus, AVanishedServoIsReportedAndHeldWhileTheRestGoOn) {
-  BusRig rig("faults: {vanish_id: 5, vanish_at_s: 3.0, vanish_for_s: 3.0}");
+TEST_P(HwBus, AVanishedServoIsReportedAndHeldWhileTheRestGoOn) {
+  BusRig rig(GetParam(), "faults: {vanish_id: 5, vanish_at_s: 3.0, vanish_for_s: 3.0}");
   Process& hw = rig.start_hw();
-  ASSERT_TRUE(hw.wait_for_output("servo id 5 (arm_joint5, DX-117) stopped answering", 10s)) << hw.output();
+  ASSERT_TRUE(hw.wait_for_output("servo id 5 (arm_joint5, " + model("arm_joint5") + ") stopped answering", 10s))
+      << hw.output();
   rig.publish("arm", {"arm_joint1", "arm_joint5"}, {0.5, 1.0}, 1);
   ASSERT_TRUE(rig.wait_dump([](const nlohmann::json& d) {
     for (const auto& s : d["servos"])
@@ -223,14 +254,15 @@ TEST(HwBus, AVanishedServoIsReportedAndHeldWhileTheRestGoOn) {
     return false;
   }, 5s));
   EXPECT_NEAR(rig.servo("arm_joint5")["goal_joint_rad"].get<double>(), 0.0, kTickRad);  // held
-  ASSERT_TRUE(hw.wait_for_output("servo id 5 (arm_joint5, DX-117) answers again", 10s)) << hw.output();
+  ASSERT_TRUE(hw.wait_for_output("servo id 5 (arm_joint5, " + model("arm_joint5") + ") answers again", 10s))
+      << hw.output();
   EXPECT_TRUE(hw.running());
 }
 
 // Issue 16, item 4: the USB adapter unplugged and plugged in again (the simulator closes its pty on
 // SIGUSR1 and opens a new one on the same link --unplug-for seconds later).
-TEST(HwBus, AnAdapterUnpluggedAndPluggedInAgainIsReopenedAndTheBusGoesOn) {
-  BusRig rig("", {"--unplug-for", "1.0"});
+TEST_P(HwBus, AnAdapterUnpluggedAndPluggedInAgainIsReopenedAndTheBusGoesOn) {
+  BusRig rig(GetParam(), "", {"--unplug-for", "1.0"});
   Process& hw = rig.start_hw({"reopen_wait_s:=0.4", "reopen_attempts:=20", "watchdog_timeout_s:=1000"});
   rig.publish("arm", {"arm_joint1"}, {0.3}, 1);
   ASSERT_TRUE(rig.wait_dump([](const nlohmann::json& d) {
@@ -258,8 +290,8 @@ TEST(HwBus, AnAdapterUnpluggedAndPluggedInAgainIsReopenedAndTheBusGoesOn) {
   }, 5s));
 }
 
-TEST(HwBus, AnAdapterThatDoesNotComeBackEndsTheComponentWithAnErrorAfterItsAttempts) {
-  BusRig rig("", {"--unplug-for", "1000"});
+TEST_P(HwBus, AnAdapterThatDoesNotComeBackEndsTheComponentWithAnErrorAfterItsAttempts) {
+  BusRig rig(GetParam(), "", {"--unplug-for", "1000"});
   Process& hw = rig.start_hw({"reopen_wait_s:=0.2", "reopen_attempts:=2"});
   rig.sim().signal(SIGUSR1);
   const auto code = hw.wait(30s);
@@ -270,8 +302,8 @@ TEST(HwBus, AnAdapterThatDoesNotComeBackEndsTheComponentWithAnErrorAfterItsAttem
       << hw.output();
 }
 
-TEST(HwBus, AdapterEchoIsDiscarded) {
-  BusRig rig("echo: true");
+TEST_P(HwBus, AdapterEchoIsDiscarded) {
+  BusRig rig(GetParam(), "echo: true");
   rig.start_hw({"echo:=true"});
   rig.publish("head", {"head_yaw"}, {0.7}, 1);
   EXPECT_TRUE(rig.wait_dump([](const nlohmann::json& d) {
@@ -284,10 +316,10 @@ TEST(HwBus, AdapterEchoIsDiscarded) {
 // 5 % of the replies faulty (a third dropped, a third with a flipped byte, a third with a spurious
 // error bit), seeded. Shortened from "a minute of cycles" to 20 s (about 2000 cycles, 18000 READs at
 // 100 Hz) to keep the suite short; CONBE_HW_FAULT_SECONDS=60 runs the full minute.
-TEST(HwBus, FivePercentInjectedFaultsNoCrashEveryFaultCounted) {
+TEST_P(HwBus, FivePercentInjectedFaultsNoCrashEveryFaultCounted) {
   const char* env = std::getenv("CONBE_HW_FAULT_SECONDS");
   const int seconds = env ? std::atoi(env) : 20;
-  BusRig rig("", {"--fault-ratio", "0.05", "--seed", "7"});
+  BusRig rig(GetParam(), "", {"--fault-ratio", "0.05", "--seed", "7"});
   Process& hw = rig.start_hw({"watchdog_timeout_s:=1000"});
   const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(seconds);
   uint64_t seq = 0;
@@ -328,8 +360,8 @@ TEST(HwBus, FivePercentInjectedFaultsNoCrashEveryFaultCounted) {
   for (const auto& s : d["servos"]) EXPECT_EQ(s["torque_enable"], 0) << s["id"];
 }
 
-TEST(HwBus, PublishesJointStatesServoStatesAndLogsFrameToBusLatency) {
-  BusRig rig("initial_rad: [{id: 8, rad: 0.25}]");
+TEST_P(HwBus, PublishesJointStatesServoStatesAndLogsFrameToBusLatency) {
+  BusRig rig(GetParam(), "initial_rad: [{id: 8, rad: 0.25}]");
   conbe::testing::TempDir out;
   Process& hw = rig.start_hw({"latency_log:=" + out.file("latency.csv"), "watchdog_timeout_s:=1000"});
   std::mutex m;
@@ -361,11 +393,11 @@ TEST(HwBus, PublishesJointStatesServoStatesAndLogsFrameToBusLatency) {
     EXPECT_NEAR(last_js.position()[7], 0.25, 2 * kTickRad);
     EXPECT_NEAR(last_js.position()[0], 0.45, 3 * kTickRad);
     ASSERT_EQ(last_ss.servos().size(), 9u);
-    EXPECT_EQ(last_ss.servos()[7].model_number(), 64);
-    EXPECT_EQ(last_ss.servos()[8].model_number(), 117);
+    EXPECT_EQ(last_ss.servos()[7].model_number(), v1() ? 64 : 1020);
+    EXPECT_EQ(last_ss.servos()[8].model_number(), v1() ? 117 : 1020);
     EXPECT_TRUE(last_ss.servos()[0].torque_enabled());
     EXPECT_TRUE(last_ss.servos()[0].responding());
-    EXPECT_NEAR(last_ss.servos()[0].voltage_v(), 14.8, 0.5);
+    EXPECT_NEAR(last_ss.servos()[0].voltage_v(), v1() ? 14.8 : 12.0, 0.5);
     EXPECT_GT(last_ss.cycles(), 0u);
   }
   rig.stop_node();
@@ -385,4 +417,30 @@ TEST(HwBus, PublishesJointStatesServoStatesAndLogsFrameToBusLatency) {
   }
   EXPECT_EQ(rows, 10);
   EXPECT_GT(summary_value(hw.output(), "latency_samples"), 9);
+}
+
+// Protocol 2.0 only: a hardware error the physics does not produce (an electrical shock on the
+// supply of one servo) is latched by its firmware, reported by bit through the alert and Hardware
+// Error Status, and that servo stays off while the rest go on.
+TEST(HwBusV2, AnElectricalShockTurnsThatServoOffByBitAndTheRestGoOn) {
+  BusRig rig(hw::Protocol::V2, "faults: {hardware_error_id: 6, hardware_error_bits: 16, hardware_error_at_s: 2.0}");
+  Process& hw = rig.start_hw({"watchdog_timeout_s:=1000"});
+  ASSERT_TRUE(hw.wait_for_output("servo id 6 (arm_joint6, XH430-W350) reports electrical_shock", 10s)) << hw.output();
+  EXPECT_NE(hw.output().find("(Hardware Error Status 0x10): torque off"), std::string::npos) << hw.output();
+  rig.publish("arm", {"arm_joint1", "arm_joint6"}, {0.4, 0.8}, 1);
+  ASSERT_TRUE(rig.wait_dump([](const nlohmann::json& d) {
+    for (const auto& s : d["servos"])
+      if (s["joint"] == "arm_joint1") return std::abs(s["goal_joint_rad"].get<double>() - 0.4) < kTickRad;
+    return false;
+  }, 5s));
+  const auto s6 = rig.servo("arm_joint6");
+  EXPECT_EQ(s6["torque_enable"], 0);
+  EXPECT_EQ(s6["hardware_error_status"], 16);
+  EXPECT_NEAR(s6["goal_joint_rad"].get<double>(), 0.0, 0.05);  // the new target never reached it
+  for (const auto& s : rig.servos())
+    if (s["joint"] != "arm_joint6") {
+      EXPECT_EQ(s["torque_enable"], 1) << s["joint"];
+    }
+  EXPECT_TRUE(hw.running());
+  EXPECT_GT(rig.dump()["sync_reads"].get<double>(), 0.0);
 }

@@ -13,6 +13,7 @@
 #include <algorithm>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <sstream>
 
@@ -729,10 +730,26 @@ TEST_P(HwDriver, OneCycleIsOneSyncWriteThenAReadPerServoOn1AndOneSyncReadOn2) {
   EXPECT_EQ(rig.goal(8), rig.model(8).position_ticks(-0.2));
 }
 
-TEST(HwDriverV2, AnInjectedElectricalShockTurnsThatServoOffByNameAndTheRestGoOn) {
+struct HardwareFault {
+  uint8_t bits;
+  TorqueOffReason reason;
+  const char* name;
+};
+
+class HwDriverV2Fault : public ::testing::TestWithParam<HardwareFault> {};
+
+INSTANTIATE_TEST_SUITE_P(Bits, HwDriverV2Fault,
+                         ::testing::Values(HardwareFault{0x10, TorqueOffReason::ElectricalShock, "electrical_shock"},
+                                           HardwareFault{0x20, TorqueOffReason::Overload, "overload"},
+                                           HardwareFault{0x04, TorqueOffReason::Overheating, "overheating"},
+                                           HardwareFault{0x08, TorqueOffReason::HardwareError, "motor_encoder"}),
+                         [](const ::testing::TestParamInfo<HardwareFault>& i) { return std::string(i.param.name); });
+
+TEST_P(HwDriverV2Fault, AHardwareErrorTurnsThatServoOffByNameAndTheRestGoOn) {
+  const HardwareFault f = GetParam();
   sim::SimConfig c;
   c.faults.hardware_error_id = 2;
-  c.faults.hardware_error_bits = static_cast<uint8_t>(p2::HardwareErrorBit::ElectricalShock);
+  c.faults.hardware_error_bits = f.bits;
   c.faults.hardware_error_at_s = 0.5;
   DriverOptions o;
   o.watchdog_timeout_s = 100;
@@ -743,13 +760,17 @@ TEST(HwDriverV2, AnInjectedElectricalShockTurnsThatServoOffByNameAndTheRestGoOn)
   EXPECT_EQ(rig.cycle_at(t0 + 600ms), CycleResult::Degraded);
   const JointReading r = rig.driver.readings()[1];
   EXPECT_FALSE(r.torque_enabled);
-  EXPECT_EQ(r.torque_off_reason, TorqueOffReason::ElectricalShock);
-  EXPECT_EQ(r.hardware_error, 0x10);
+  EXPECT_EQ(r.torque_off_reason, f.reason);
+  EXPECT_EQ(r.hardware_error, f.bits);
   EXPECT_TRUE(p2::alert(r.error_bits));
   const auto events = rig.driver.take_events();
   ASSERT_FALSE(events.empty());
-  EXPECT_NE(events[0].find("servo id 2 (arm_joint2, XM430-W350) reports electrical_shock at"), std::string::npos) << events[0];
-  EXPECT_NE(events[0].find("(Hardware Error Status 0x10): torque off"), std::string::npos) << events[0];
+  EXPECT_NE(events[0].find("servo id 2 (arm_joint2, XM430-W350) reports " + std::string(f.name) + " at"),
+            std::string::npos)
+      << events[0];
+  char status[64];
+  std::snprintf(status, sizeof status, "(Hardware Error Status 0x%02X): torque off", f.bits);
+  EXPECT_NE(events[0].find(status), std::string::npos) << events[0];
   EXPECT_EQ(rig.torque(2), 0u);
   // Targets for it are ignored; the others move; a reopen-style activation does not revive it.
   (void)rig.driver.set_targets(cmd({"arm_joint1", "arm_joint2"}, {0.4, 0.4}), rig.clock.now());
@@ -785,4 +806,18 @@ TEST_P(HwDriver, ALostFirstGoalWriteIsRepairedBeforeTheTorqueGoesOn) {
   EXPECT_NEAR(rig.goal(1), rig.present(1), 1);
   rig.run_for(500ms);
   EXPECT_NEAR(rig.model(1).position_rad(rig.present(1)), 0.4, 2 * rig.model(1).rad_per_tick());
+}
+
+TEST_P(HwDriver, AStartUpReadWhoseReplyIsLostIsAskedAgain) {
+  // Only PING was retried: one lost reply to any READ after it failed the start-up (issue 16: the
+  // 5 % fault-injection bus test was flaky at its start). Every second READ reply of servo 2 is lost.
+  Rig rig(GetParam());
+  int reads = 0;
+  rig.port.late_replies_when([&rig, &reads](std::span<const uint8_t> req, std::span<const uint8_t>) {
+    return rig.request_id(req) == 2 && rig.request_code(req) == 0x02 && ++reads % 2 == 1;
+  });
+  rig.start();
+  EXPECT_GE(reads, 8);
+  EXPECT_EQ(rig.torque(2), 1u);
+  EXPECT_GE(rig.bus.counters(2).timeouts, 4u);
 }

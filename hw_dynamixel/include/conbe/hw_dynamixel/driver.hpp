@@ -53,7 +53,7 @@ struct DriverOptions {
   int vanish_after_timeouts = 5;
   int vanished_probe_period = 20;   // cycles between two READs of a vanished servo
   size_t reads_per_cycle = 0;       // 0: every servo each cycle
-  int ping_attempts = 3;
+  int ping_attempts = 3;            // also every READ of the start-up (a lost reply must not fail it)
   double startup_margin_s = 0.05;   // reply-deadline margin during configure/activate/deactivate
   // Start-up never jumps (issue 16, item 3): a servo whose present position is outside its joint's
   // effective limits (by more than one tick) is refused, or with Creep its goal is the nearest limit
@@ -231,6 +231,8 @@ class Driver {
   /// 2.0: the goal PWM of the joints whose torque ratio changed (it is outside the goal block).
   [[nodiscard]] TxResult write_torque_limits();
   [[nodiscard]] StartResult configure_joint(Joint& j, std::string& message);
+  /// A READ during start-up, tried ping_attempts times on a timeout, a corrupt reply or a refusal.
+  [[nodiscard]] TxResult startup_read(uint8_t id, uint16_t address, uint16_t length, Reply& reply);
   /// 2.0: the status says the instruction was not carried out (an error number).
   [[nodiscard]] bool refused(const Reply& reply) const;
   [[nodiscard]] bool answers_with_wide_margin(Joint& j);

@@ -1,0 +1,86 @@
+# The whole robot on a replayed dataset, with a simulated X-series Dynamixel chain (Protocol 2.0,
+# config/hw_dynamixel_x.yaml; issue 16): sim.yaml with today's servos in place of the DX-117/RX-64.
+#   conbe-launch bringup/sim_x.yaml dataset:=build/datasets/condition1 [mode:=lockstep]
+# Started in this order, each once the previous one is set up, so that no frame is published before
+# its consumers exist; stopped in reverse order (replay first, the hardware and its bus last).
+# Every component restarts on failure (up to 5 times): a crash of one does not stop the robot (a
+# restarted replay continues the stream's time from ${run_dir}/replay_position.yaml). A
+# SIGKILLed hw_dynamixel leaves the servos' torque on until it is back (nothing in software can do
+# otherwise); see docs/architecture.md for what each restart means.
+description: replay (both cameras) -> dopamine -> motivation -> cognition -> emotion -> behavior -> motion -> hw_dynamixel on conbe-dxl-sim (X series, Protocol 2.0); eyes headless; conbe-bridge on port 8765
+ready: notify
+stop_timeout_s: 8
+arguments:
+  record: false                  # record:=true starts conbe-record first (docs/recording.md)
+components:
+  # Every topic to MCAP (conbe_YYYYmmdd_HHMMSS.mcap in the working folder; record.output:=FILE,
+  # record.topics:='[features/*, emotion]', record.compression:=lz4). First, so it hears every topic
+  # from the first frame, and stopped last.
+  - name: record
+    executable: conbe-record
+    if: record
+    restart: never               # a restarted recorder would start a new file over the old one
+    overrides: ["launch_file:=${config_dir}/sim_x.yaml"]
+  - name: dxl_sim
+    executable: conbe-dxl-sim
+    restart: on-failure          # a crashed or SIGKILLed component comes back (backoff 0.5 s, doubled)
+    args: [--config, "${config_dir}/config/dxl_sim_x.yaml", --link, "${run_dir}/dxl",
+           --dump, "${run_dir}/dxl_registers.json"]
+    ready: started
+    wait_for_file: "${run_dir}/dxl"
+  - name: hw_dynamixel
+    executable: conbe-hw-dynamixel
+    restart: on-failure          # a crashed or SIGKILLed component comes back (backoff 0.5 s, doubled)
+    params: config/hw_dynamixel_x.yaml
+    overrides: ["port:=${run_dir}/dxl"]
+  - name: eyes
+    executable: conbe-eyes
+    restart: on-failure          # a crashed or SIGKILLed component comes back (backoff 0.5 s, doubled)
+    params: config/eyes.yaml
+    overrides: ["display:=false"]   # headless: eyes/image only
+  - name: motion
+    executable: conbe-motion
+    restart: on-failure          # a crashed or SIGKILLed component comes back (backoff 0.5 s, doubled)
+    params: config/motion.yaml
+  - name: behavior
+    executable: conbe-behavior
+    restart: on-failure          # a crashed or SIGKILLed component comes back (backoff 0.5 s, doubled)
+    params: config/behavior.yaml
+  - name: emotion
+    executable: conbe-emotion
+    restart: on-failure          # a crashed or SIGKILLed component comes back (backoff 0.5 s, doubled)
+    params: config/emotion.yaml
+  - name: cognition
+    executable: conbe-cognition
+    restart: on-failure          # a crashed or SIGKILLed component comes back (backoff 0.5 s, doubled)
+    params: config/cognition.yaml
+    ready_timeout_s: 60            # trains its two maps at start-up
+  - name: motivation
+    executable: conbe-motivation
+    restart: on-failure          # a crashed or SIGKILLed component comes back (backoff 0.5 s, doubled)
+    params: config/motivation.yaml
+  - name: dopamine
+    executable: conbe-dopamine
+    restart: on-failure          # a crashed or SIGKILLed component comes back (backoff 0.5 s, doubled)
+    params: config/dopamine.yaml
+  - name: stall_detector
+    executable: conbe-stall-detector
+    restart: never
+    # No restart: a run whose frames stop reaching the end of the chain (behavior) for stall_after_s,
+    # or whose motion stops publishing, fails at once with one line naming the last stage each
+    # frame reached (docs/architecture.md), instead of hanging.
+    overrides: ["stall_after_s:=10"]
+  - name: bridge
+    executable: conbe-bridge      # ws://HOST:8765 (Foxglove), http://HOST:8765/ (dashboard); bridge.bind_port:=0 for any free port
+    restart: on-failure
+    params: config/bridge.yaml
+    overrides: ["port_file:=${run_dir}/bridge_port"]
+  - name: replay
+    executable: conbe-replay
+    restart: on-failure          # continues the stream's time from its state file (no stamp goes back)
+    params: config/replay.yaml
+    # Wait until the whole chain is connected before the first frame; keep the stream position.
+    # image/<camera> as conbe-camera's publish_image, 10 of 30 fps: the dashboard's and Foxglove's camera views.
+    overrides: ["graph_topics:=[dopamine, motivation, factors, emotion, behavior, joint_targets/arm, joint_targets/head]",
+                "state_file:=${run_dir}/replay_position.yaml", "publish_image:=true", "image_every:=3"]
+    on_exit: shutdown              # the end of the dataset ends the run
