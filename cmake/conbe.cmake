@@ -59,13 +59,13 @@ function(conbe_test_needs test)
   endforeach()
 endfunction()
 
-# conbe_add_fuzzer(NAME OUT SOURCES files... [LIBS -lx ...]): a libFuzzer executable bin/NAME built by
+# conbe_add_fuzzer(NAME OUT SOURCES files... [INCLUDES dirs...] [LIBS -lx ...]): a libFuzzer executable bin/NAME built by
 # clang++ (the project's compiler may be g++) with -fsanitize=fuzzer,address,undefined, only when
 # clang++ accepts -fsanitize=fuzzer. OUT is set to its path in the caller's scope, or to "" when it
 # cannot be built (tests then skip it). SOURCES are relative to the caller's folder; its include/ is on
 # the include path.
 function(conbe_add_fuzzer name out)
-  cmake_parse_arguments(FUZZ "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(FUZZ "" "" "SOURCES;INCLUDES;LIBS" ${ARGN})
   set(${out} "" PARENT_SCOPE)
   find_program(CONBE_CLANGXX NAMES clang++ clang++-16 clang++-15 clang++-14)
   if(NOT CONBE_CLANGXX)
@@ -87,11 +87,15 @@ function(conbe_add_fuzzer name out)
   endif()
   set(binary ${CMAKE_BINARY_DIR}/bin/${name})
   list(TRANSFORM FUZZ_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+  set(includes -I ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  foreach(dir IN LISTS FUZZ_INCLUDES)
+    list(APPEND includes -I ${dir})
+  endforeach()
   add_custom_command(
     OUTPUT ${binary}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/bin
     COMMAND ${CONBE_CLANGXX} -std=c++20 -O1 -g -Wall -Wextra -Werror -fsanitize=fuzzer,address,undefined
-            -I ${CMAKE_CURRENT_SOURCE_DIR}/include ${FUZZ_SOURCES} ${FUZZ_LIBS} -o ${binary}
+            ${includes} ${FUZZ_SOURCES} ${FUZZ_LIBS} -o ${binary}
     DEPENDS ${FUZZ_SOURCES}
     COMMENT "clang++ -fsanitize=fuzzer: ${name}"
     VERBATIM)

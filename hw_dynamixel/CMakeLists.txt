@@ -23,7 +23,16 @@ target_link_libraries(conbe_hw_dynamixel PUBLIC conbe_config yaml-cpp Threads::T
 # libFuzzer target for the status parser (cmake/conbe.cmake: built only when clang++ has libFuzzer).
 conbe_add_fuzzer(conbe-fuzz-status-parser CONBE_FUZZ_STATUS_PARSER
   SOURCES fuzz/fuzz_status_parser.cpp src/stream_scanner.cpp src/frame_parser.cpp src/protocol1.cpp src/protocol2.cpp src/error_bits.cpp)
+# (the status parser alone; its 2.0 half is the FrameParser2 the Bus uses on a Protocol 2.0 bus)
 set(CONBE_FUZZ_STATUS_PARSER ${CONBE_FUZZ_STATUS_PARSER} PARENT_SCOPE)
+# The driver's path: Bus and Driver on either protocol, fed fuzzed replies.
+conbe_add_fuzzer(conbe-fuzz-driver-replies CONBE_FUZZ_DRIVER_REPLIES
+  SOURCES fuzz/fuzz_driver_replies.cpp src/driver.cpp src/bus.cpp src/packet_codec.cpp src/control_table.cpp
+          src/servo_model.cpp src/latency_stats.cpp src/stream_scanner.cpp src/frame_parser.cpp src/protocol1.cpp
+          src/protocol2.cpp src/error_bits.cpp src/status_error2.cpp
+  INCLUDES ${CMAKE_SOURCE_DIR}/components/runtime/include
+  LIBS -lyaml-cpp)
+set(CONBE_FUZZ_DRIVER_REPLIES ${CONBE_FUZZ_DRIVER_REPLIES} PARENT_SCOPE)
 
 add_subdirectory(sim)
 

@@ -1,6 +1,8 @@
 // The whole robot on the bundled datasets (issue 8, item 2): build/bin/conbe-launch bringup/sim.yaml
 // runs replay -> dopamine -> motivation -> cognition -> emotion -> behavior -> motion -> hw_dynamixel
-// on conbe-dxl-sim, in real time. Everything asserted here comes from the simulator's register dump
+// on conbe-dxl-sim, in real time. The two conditions run on both simulated chains (Chains/
+// RobotReplayChain/sim: the thesis's DX-117/RX-64 on Protocol 1.0; sim_x: today's X series on Protocol 2.0,
+// bringup/sim_x.yaml; issue 16). Everything asserted here comes from the simulator's register dump
 // (dxl_registers.json in the run dir, rewritten every 0.1 s and at exit), never from our topics:
 //   condition 1: the fingers end closed and the palm (forward kinematics, eq. 3-7, of the servos'
 //                present angles) ends closer to the green ball than the home posture holds it;
@@ -63,11 +65,11 @@ struct RobotRun {
   std::vector<Snapshot> history;  // every dump seen while it ran, then the one written at exit
 };
 
-RobotRun run_robot_on(const std::string& dataset) {
+RobotRun run_robot_on(const std::string& dataset, const std::string& launch_file = "sim.yaml") {
   const conbe::testing::TempDir dir;
   const fs::path run_dir = dir.file("run");
   const fs::path dump = run_dir / "dxl_registers.json";
-  conbe::testing::Process launch({conbe::testing::bin("conbe-launch"), kSource + "/bringup/sim.yaml", "--run-dir",
+  conbe::testing::Process launch({conbe::testing::bin("conbe-launch"), kSource + "/bringup/" + launch_file, "--run-dir",
                                   run_dir.string(),
                                   "dataset:=" + dataset, "bridge.bind_port:=0"});
   RobotRun run;
@@ -84,7 +86,9 @@ RobotRun run_robot_on(const std::string& dataset) {
   return run;
 }
 
-RobotRun run_robot(int condition) { return run_robot_on(kBuild + "/datasets/condition" + std::to_string(condition)); }
+RobotRun run_robot(int condition, const std::string& launch_file) {
+  return run_robot_on(kBuild + "/datasets/condition" + std::to_string(condition), launch_file);
+}
 
 cm::MotionConfig shipped_motion_config() {
   conbe::rt::Parameters params;
@@ -149,10 +153,18 @@ std::string describe(const Snapshot& s) {
 
 }  // namespace
 
-TEST(RobotReplay, ConditionOneTheHandApproachesTheGreenBallAndTheFingersClose) {
+/// The launch file of the simulated chain: sim.yaml (Protocol 1.0) or sim_x.yaml (Protocol 2.0).
+class RobotReplayChain : public ::testing::TestWithParam<std::string> {};
+
+INSTANTIATE_TEST_SUITE_P(Chains, RobotReplayChain, ::testing::Values("sim.yaml", "sim_x.yaml"),
+                         [](const ::testing::TestParamInfo<std::string>& i) {
+                           return i.param.substr(0, i.param.find('.'));
+                         });
+
+TEST_P(RobotReplayChain, ConditionOneTheHandApproachesTheGreenBallAndTheFingersClose) {
   const cm::MotionConfig c = shipped_motion_config();
   const Eigen::Vector3d ball = object_from_truth(1, "green", c);
-  const RobotRun run = run_robot(1);
+  const RobotRun run = run_robot(1, GetParam());
   ASSERT_EQ(run.exit_code, 0) << run.output;
   ASSERT_FALSE(run.history.empty()) << "no register dump\n" << run.output;
   const Snapshot& end = run.history.back();
@@ -172,10 +184,10 @@ TEST(RobotReplay, ConditionOneTheHandApproachesTheGreenBallAndTheFingersClose) {
   EXPECT_GT(end.present_rad.at("head_yaw"), yaw.min_rad + 0.05);
 }
 
-TEST(RobotReplay, ConditionTwoTheHandWithdrawsFromTheBlueObjectWithItsFingersOpen) {
+TEST_P(RobotReplayChain, ConditionTwoTheHandWithdrawsFromTheBlueObjectWithItsFingersOpen) {
   const cm::MotionConfig c = shipped_motion_config();
   const Eigen::Vector3d blue = object_from_truth(2, "blue", c);
-  const RobotRun run = run_robot(2);
+  const RobotRun run = run_robot(2, GetParam());
   ASSERT_EQ(run.exit_code, 0) << run.output;
   ASSERT_GT(run.history.size(), 10u) << "too few register dumps\n" << run.output;
 

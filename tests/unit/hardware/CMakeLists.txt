@@ -17,3 +17,9 @@ if(CONBE_FUZZ_STATUS_PARSER)
     COMMAND ${CONBE_FUZZ_STATUS_PARSER} -max_total_time=20 -rss_limit_mb=1024 -seed=1)
   set_tests_properties(fuzz_hw_status_parser PROPERTIES LABELS fuzz TIMEOUT 120)
 endif()
+# Bus and Driver on both protocols fed fuzzed replies (the 2.0 parser on the driver's path).
+if(CONBE_FUZZ_DRIVER_REPLIES)
+  add_test(NAME fuzz_hw_driver_replies
+    COMMAND ${CONBE_FUZZ_DRIVER_REPLIES} -max_total_time=20 -rss_limit_mb=1024 -seed=1)
+  set_tests_properties(fuzz_hw_driver_replies PROPERTIES LABELS fuzz TIMEOUT 120)
+endif()

@@ -16,6 +16,19 @@ std::string error_of(const std::string& yaml) {
 }
 }  // namespace
 
+TEST(HwBusConfig, TheXSeriesChainHasTheSameJointsAndIdsOnProtocol2) {
+  const auto thesis = load_servos(std::string(CONBE_SOURCE_DIR) + "/bringup/config/hw_dynamixel.yaml");
+  const auto x = load_servos(std::string(CONBE_SOURCE_DIR) + "/bringup/config/hw_dynamixel_x.yaml");
+  ASSERT_EQ(x.size(), thesis.size());
+  for (size_t i = 0; i < x.size(); ++i) {
+    EXPECT_EQ(x[i].joint, thesis[i].joint);
+    EXPECT_EQ(x[i].id, thesis[i].id);
+    EXPECT_EQ(x[i].model->protocol(), Protocol::V2) << x[i].joint;
+  }
+  const auto params = conbe::rt::ConfigNode::load_file(std::string(CONBE_SOURCE_DIR) + "/bringup/config/hw_dynamixel_x.yaml");
+  EXPECT_EQ(params.get<int>("protocol"), 2);
+}
+
 TEST(HwBusConfig, DefaultFilesParse) {
   const auto servos = load_servos(std::string(CONBE_SOURCE_DIR) + "/bringup/config/hw_dynamixel.yaml");
   ASSERT_EQ(servos.size(), 9u);
