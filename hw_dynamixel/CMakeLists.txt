@@ -29,8 +29,9 @@ set(CONBE_FUZZ_STATUS_PARSER ${CONBE_FUZZ_STATUS_PARSER} PARENT_SCOPE)
 conbe_add_fuzzer(conbe-fuzz-driver-replies CONBE_FUZZ_DRIVER_REPLIES
   SOURCES fuzz/fuzz_driver_replies.cpp src/driver.cpp src/bus.cpp src/packet_codec.cpp src/control_table.cpp
           src/servo_model.cpp src/latency_stats.cpp src/stream_scanner.cpp src/frame_parser.cpp src/protocol1.cpp
-          src/protocol2.cpp src/error_bits.cpp src/status_error2.cpp
-  INCLUDES ${CMAKE_SOURCE_DIR}/components/runtime/include
+          src/protocol2.cpp src/error_bits.cpp src/status_error2.cpp sim/sim_bus.cpp sim/sim_servo.cpp
+          src/bus_config.cpp ../components/runtime/src/config.cpp
+  INCLUDES ${CMAKE_SOURCE_DIR}/components/runtime/include ${CMAKE_CURRENT_SOURCE_DIR}/sim
   LIBS -lyaml-cpp)
 set(CONBE_FUZZ_DRIVER_REPLIES ${CONBE_FUZZ_DRIVER_REPLIES} PARENT_SCOPE)
 
