@@ -302,6 +302,32 @@ TEST_P(HwBus, AnAdapterThatDoesNotComeBackEndsTheComponentWithAnErrorAfterItsAtt
       << hw.output();
 }
 
+// Issue 16, item 4: the adapter comes back, but the start-up fails on it (a servo has gone meanwhile):
+// after its attempts the component turns the torque off of every servo that still answers, then
+// exits non-zero.
+TEST_P(HwBus, AFailedReopenTurnsTheTorqueOffOfWhatStillAnswers) {
+  BusRig rig(GetParam(), "faults: {vanish_id: 9, vanish_at_s: 4.0}", {"--unplug-for", "0.3"});
+  Process& hw = rig.start_hw({"reopen_wait_s:=0.5", "reopen_attempts:=2", "watchdog_timeout_s:=1000"});
+  ASSERT_TRUE(rig.wait_dump([](const nlohmann::json& d) {
+    for (const auto& s : d["servos"]) if (s["torque_enable"] != 1) return false;
+    return true;
+  }, 5s));
+  ASSERT_TRUE(hw.wait_for_output("servo id 9 (head_pitch, " + model("head_pitch") + ") stopped answering", 20s))
+      << hw.output();
+  rig.sim().signal(SIGUSR1);
+  const auto code = hw.wait(30s);
+  ASSERT_TRUE(code.has_value()) << hw.output();
+  EXPECT_NE(*code, 0);
+  EXPECT_NE(hw.output().find("did not come back after 2 attempt(s): torque off what still answers"), std::string::npos)
+      << hw.output();
+  EXPECT_NE(hw.output().find("torque off: 8 of 9 servos confirmed"), std::string::npos) << hw.output();
+  std::this_thread::sleep_for(200ms);
+  for (const auto& s : rig.servos())
+    if (s["joint"] != "head_pitch") {
+      EXPECT_EQ(s["torque_enable"], 0) << s["joint"];
+    }
+}
+
 TEST_P(HwBus, AdapterEchoIsDiscarded) {
   BusRig rig(GetParam(), "echo: true");
   rig.start_hw({"echo:=true"});
