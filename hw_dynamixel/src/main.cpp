@@ -124,6 +124,7 @@ std::unique_ptr<hw::SerialPort> open_port(const std::string& device, double baud
 /// again (ping, models, limits, present positions as goals, torque on), at most reopen_attempts
 /// times. False when it did not come back (or a stop was asked for meanwhile).
 bool reopen(Hardware& h, const rt::Logger& log) {
+  std::string last_reason = "the port did not open";
   for (int attempt = 1; attempt <= h.reopen_attempts; ++attempt) {
     log.warn("the serial port ", h.device, " failed: reopening it, attempt ", attempt, " of ", h.reopen_attempts);
     const auto until = h.clock.now() + hw::to_duration(h.reopen_wait_s);
@@ -134,6 +135,7 @@ bool reopen(Hardware& h, const rt::Logger& log) {
       port = std::make_unique<hw::SerialPort>(h.device, h.baud_bps);
     } catch (const std::exception& e) {
       log.warn(e.what());
+      last_reason = std::string("the port did not open: ") + e.what();
       continue;
     }
     h.bus->set_transport(*port);
@@ -141,6 +143,7 @@ bool reopen(Hardware& h, const rt::Logger& log) {
     std::string message;
     if (h.driver->configure(message) != hw::StartResult::Ok || h.driver->activate(h.clock.now(), message) != hw::StartResult::Ok) {
       log.warn("after reopening ", h.device, ": ", message);
+      last_reason = "its start-up failed: " + message;
       continue;
     }
     log.info("bus back on ", h.device, " after ", attempt, " reopen attempt(s): start-up checks passed, torque on, "
@@ -148,7 +151,7 @@ bool reopen(Hardware& h, const rt::Logger& log) {
     return true;
   }
   log.error("the serial port ", h.device, " did not come back after ", h.reopen_attempts,
-            " attempt(s): torque off what still answers, then stopping");
+            " attempt(s): torque off what still answers, then stopping (last attempt: ", last_reason, ")");
   return false;
 }
 
