@@ -3,6 +3,7 @@
 // address 44 is read-only, and the angle-limit alarm shutdown drops the torque limit to 0.
 #include "conbe/hw_dynamixel/bus.hpp"
 #include "conbe/hw_dynamixel/error_bits.hpp"
+#include "conbe/hw_dynamixel/status_error2.hpp"
 #include "sim_bus.hpp"
 #include "sim_transport.hpp"
 
@@ -138,4 +139,36 @@ TEST(DxlSimFirmware, AnOutOfLimitGoalWithTheAngleLimitAlarmShutdownDropsTheTorqu
   ASSERT_EQ(replies.size(), 1u);
   EXPECT_EQ(replies[0].code, 0);
   EXPECT_EQ(read_register(chain.table(2), reg::kTorqueLimit), 1023);
+}
+
+// Protocol 2.0: a broken CRC is answered with error number 3 (CRC) and changes nothing; the bus
+// retries it and the retry takes effect.
+TEST(DxlSimFirmwareV2, ABrokenCrcIsAnsweredWithTheCrcErrorAndTheBusRetryTakesEffect) {
+  ManualClock clock;
+  const auto servos = parse_servos(
+      conbe::rt::ConfigNode::load_string("servos:\n  - {joint: a, id: 1, model: XM430-W350}\n", "test.yaml").child("servos"));
+  sim::SimConfig c;
+  c.wire_timing = false;
+  c.physics.supply_v = 12.0;
+  sim::SimBus sim(servos, c, clock.now());
+  Bytes write;
+  const uint8_t on[] = {1};
+  ASSERT_EQ(p2::encode_write(1, xreg::kLed.address, on, write), EncodeResult::Ok);
+  write.back() ^= 0xFF;
+  p2::FrameParser2 parser;
+  for (const sim::Outgoing& o : sim.receive(write, clock.now())) parser.push(o.bytes);
+  Frame f;
+  ASSERT_EQ(parser.next(f), ParseResult::Frame);
+  EXPECT_EQ(f.id, 1);
+  EXPECT_EQ(f.code, static_cast<uint8_t>(p2::StatusError::Crc));
+  EXPECT_EQ(sim.servo(0).table()[xreg::kLed.address], 0);
+
+  conbe::hw::testing::SimTransport port(sim, clock);
+  Bus bus(port, BusOptions{false, 0.0, 2}, clock, Protocol::V2);
+  port.corrupt_next_requests(1);
+  Reply reply;
+  ASSERT_EQ(bus.write_byte(1, xreg::kLed.address, 1, reply), TxResult::Ok);
+  EXPECT_EQ(reply.error, 0);
+  EXPECT_EQ(bus.counters(1).retries, 1u);
+  EXPECT_EQ(sim.servo(0).table()[xreg::kLed.address], 1);
 }
