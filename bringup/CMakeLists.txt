@@ -1,1 +1,2 @@
 add_subdirectory(launcher)
+add_subdirectory(keystore)
