@@ -24,6 +24,7 @@ target_include_directories(conbe_shm PUBLIC include)
 add_library(conbe_runtime STATIC
   src/time.cpp
   src/dds_config.cpp
+  src/security.cpp
   src/type_support.cpp
   src/raw_message.cpp
   src/cdr_conversion.cpp

@@ -1,5 +1,6 @@
 #include "dds_entities.hpp"
 
+#include "conbe/runtime/config.hpp"
 #include "conbe/runtime/zombie_port_guard.hpp"
 
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
@@ -47,11 +48,13 @@ rtps::Locator_t udp_locator(const std::string& address, uint32_t port) {
 }
 
 dds::DomainParticipantQos participant_qos(const std::string& name, const DdsConfig& config, bool observer,
-                                          const std::string& host) {
+                                          const std::string& host, const std::optional<SecurityConfig>& security) {
   dds::DomainParticipantQos qos = dds::PARTICIPANT_QOS_DEFAULT;
   qos.name(name);
   qos.properties().properties().emplace_back("conbe.host", host, true);
   qos.properties().properties().emplace_back("conbe.pid", std::to_string(getpid()), true);
+  if (security)
+    for (const auto& [key, value] : security->participant_properties()) qos.properties().properties().emplace_back(key, value);
 
   auto& builtin = qos.wire_protocol().builtin;
   // A crashed peer is noticed after the lease: 4 s instead of Fast DDS's 20 s.
@@ -135,14 +138,21 @@ template <class EntityQos> void apply_common(EntityQos& q, Qos qos) {
 }  // namespace
 
 DdsEntities::DdsEntities(const std::string& name, const DdsConfig& config, bool observer, const std::string& host,
-                         dds::DomainParticipantListener* listener) {
+                         const std::optional<SecurityConfig>& security, dds::DomainParticipantListener* listener)
+    : security_(security) {
   auto* factory = dds::DomainParticipantFactory::get_instance();
   // Not on a dead process's shared-memory ports, which live peers may still write into unlinked
   // files (zombie_port_guard.hpp): held while the participant opens its ports.
   std::optional<ZombiePortGuard> guard;
   if (config.shared_memory) guard.emplace();
-  participant_ = factory->create_participant(config.domain_id, participant_qos(name, config, observer, host), listener,
-                                             dds::StatusMask::none());
+  participant_ = factory->create_participant(config.domain_id, participant_qos(name, config, observer, host, security),
+                                             listener, dds::StatusMask::none());
+  // The security plugins say why on Fast DDS's log (an expired certificate, a signature that does
+  // not verify); the message names the files they read.
+  if (!participant_ && security)
+    throw ConfigError("security: the participant of enclave '" + security->enclave + "' was refused (domain " +
+                      std::to_string(config.domain_id) + "): the certificate, governance or permissions in " +
+                      security->enclave_dir + " did not validate (see the security log above)");
   if (!participant_) throw std::runtime_error("cannot create the DDS participant (domain " +
                                               std::to_string(config.domain_id) + ")");
   publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
@@ -193,7 +203,7 @@ dds::DataWriter* DdsEntities::create_writer(const std::string& dds_topic, Qos qo
   // Repair lost samples quickly: a heartbeat every 100 ms instead of Fast DDS's 3 s.
   wq.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 100'000'000);
   dds::DataWriter* w = publisher_->create_datawriter(topic(dds_topic, type), wq);
-  if (!w) throw std::runtime_error("cannot create a writer on " + dds_topic);
+  if (!w) refused("a writer", dds_topic);
   return w;
 }
 
@@ -204,8 +214,16 @@ dds::DataReader* DdsEntities::create_reader(const std::string& dds_topic, Qos qo
   apply_common(rq, qos);
   dds::DataReader* r =
       subscriber_->create_datareader(topic(dds_topic, type), rq, listener, dds::StatusMask::data_available());
-  if (!r) throw std::runtime_error("cannot create a reader on " + dds_topic);
+  if (!r) refused("a reader", dds_topic);
   return r;
+}
+
+void DdsEntities::refused(const std::string& what, const std::string& dds_topic) const {
+  // With access control on, a missing grant is the likely cause: say which permissions to read.
+  if (security_)
+    throw ConfigError("cannot create " + what + " on " + dds_topic + ": refused for enclave '" + security_->enclave +
+                      "' (is it granted in " + security_->enclave_dir + "/permissions.xml? see bringup/security/policy.yaml)");
+  throw std::runtime_error("cannot create " + what + " on " + dds_topic);
 }
 
 }  // namespace detail

@@ -6,6 +6,7 @@
 #include "conbe/runtime/dds_config.hpp"
 #include "conbe/runtime/qos.hpp"
 #include "conbe/runtime/type_support.hpp"
+#include "security.hpp"
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
@@ -30,8 +31,10 @@ inline constexpr int kPipelineDepth = 32;
 
 class DdsEntities {
  public:
+  /// With `security`, the participant authenticates with its enclave and is access-controlled;
+  /// a participant or entity the plugins refuse throws ConfigError naming the enclave.
   DdsEntities(const std::string& name, const DdsConfig& config, bool observer, const std::string& host,
-              eprosima::fastdds::dds::DomainParticipantListener* listener);
+              const std::optional<SecurityConfig>& security, eprosima::fastdds::dds::DomainParticipantListener* listener);
   ~DdsEntities();  // deletes every entity
   DdsEntities(const DdsEntities&) = delete;
   DdsEntities& operator=(const DdsEntities&) = delete;
@@ -45,6 +48,7 @@ class DdsEntities {
 
  private:
   eprosima::fastdds::dds::Topic* topic(const std::string& dds_topic, const TypeInfo& type);
+  [[noreturn]] void refused(const std::string& what, const std::string& dds_topic) const;
 
   std::mutex mutex_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
@@ -52,6 +56,7 @@ class DdsEntities {
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
   std::map<std::string, bool> raw_types_;  // type name -> registered as bytes
+  std::optional<SecurityConfig> security_;
 };
 
 }  // namespace conbe::rt::detail

@@ -417,6 +417,10 @@ class NodeImpl {
     CommandLine cli(program_name(argc, argv, name_), options_.description.empty() ? "conbe component " + name_ : options_.description);
     cli.parameters(params_);
     std::string dds_file;
+    std::string enclave = name_;
+    cli.app()
+        .add_option("--enclave", enclave, "DDS Security enclave of $ROS_SECURITY_KEYSTORE (default: the component's name)")
+        ->type_name("NAME");
     cli.app()
         .add_option("--dds", dds_file, "DDS configuration file (discovery, transports); default $CONBE_DDS_CONFIG")
         ->check(CLI::ExistingFile.description(""))
@@ -425,6 +429,7 @@ class NodeImpl {
     if (const auto exit_code = cli.parse(argc, argv)) throw ExitRequested(*exit_code);
     params_.load(cli.params_file(), cli.overrides());
     dds_config_ = DdsConfig::load(dds_file);
+    const auto security = SecurityConfig::from_environment(enclave, log_);
     self_.name = name_;
     self_.host = hostname();
     self_.pid = static_cast<long>(getpid());
@@ -443,17 +448,26 @@ class NodeImpl {
       signal_thread_ = std::thread([this] { wait_for_signals(); });
     }
 
-    dds_ = std::make_unique<DdsEntities>(name_, dds_config_, options_.observer, self_.host, &discovery_);
-    graph_writer_ = make_dds_writer("ros_discovery_info", Qos::State,
-                                    type_info<rmw_dds_common::msg::ParticipantEntitiesInfo>(), false);
-    publish_graph();
-    if (options_.observer) {
-      graph_listener_ = std::make_unique<GraphInfoListener>(discovery_);
-      dds_->create_reader("ros_discovery_info", Qos::State, type_info<rmw_dds_common::msg::ParticipantEntitiesInfo>(),
-                          graph_listener_.get());
+    try {
+      dds_ = std::make_unique<DdsEntities>(name_, dds_config_, options_.observer, self_.host, security, &discovery_);
+      if (security) log_.info("secured: enclave '", security->enclave, "' of keystore ", security->keystore);
+      graph_writer_ = make_dds_writer("ros_discovery_info", Qos::State,
+                                      type_info<rmw_dds_common::msg::ParticipantEntitiesInfo>(), false);
+      publish_graph();
+      if (options_.observer) {
+        graph_listener_ = std::make_unique<GraphInfoListener>(discovery_);
+        dds_->create_reader("ros_discovery_info", Qos::State, type_info<rmw_dds_common::msg::ParticipantEntitiesInfo>(),
+                            graph_listener_.get());
+      }
+      if (options_.heartbeat) start_heartbeat();
+      publish_parameters();
+    } catch (...) {
+      // A constructor that throws skips ~NodeImpl: the signal thread must be joined here, or its
+      // std::thread destructor terminates the process before run_component can report the error.
+      signal_thread_stop_ = true;
+      if (signal_thread_.joinable()) signal_thread_.join();
+      throw;
     }
-    if (options_.heartbeat) start_heartbeat();
-    publish_parameters();
   }
 
   ~NodeImpl() {

@@ -5,6 +5,8 @@
 // last_words non-empty: once a subscriber of /diagnostics is discovered, its first timer callback
 // sets the diagnostics value "last_words" and ends the component (only its final diagnostics can
 // carry that value).
+// first_step: the step of its first sample, so a test with two talkers tells whose samples a
+// listener heard (the security tests' intruder).
 #include "conbe/runtime/node.hpp"
 
 #include <unistd.h>
@@ -15,22 +17,25 @@ int main(int argc, char** argv) {
   conbe::rt::Parameters params;
   params.number("rate_hz", 10.0, 0.1, 1000.0, "Hz", "publication rate");
   params.number("hang_s", 0.0, 0.0, 3600.0, "s", "the first timer callback blocks this long (tests of the forced exit)");
+  params.integer("first_step", 0, 0, 1'000'000'000, "", "the step of the first sample (tells two talkers apart)");
   params.text("last_words", std::string(""), "set as a diagnostics value just before the component ends itself (tests of the final diagnostics)");
   return conbe::rt::run_component("talker", params, argc, argv, [](conbe::rt::Node& node) {
     auto pub = node.publisher<conbe_msgs::msg::EmotionState>("emotion", conbe::rt::Qos::State);
-    auto step = std::make_shared<uint64_t>(0);
+    auto step = std::make_shared<uint64_t>(static_cast<uint64_t>(node.params().get_int("first_step")));
     const auto period = std::chrono::nanoseconds(static_cast<int64_t>(1e9 / node.params().get_double("rate_hz")));
     const double hang_s = node.params().get_double("hang_s");
+    auto hung = std::make_shared<bool>(false);
     const std::string last_words = node.params().get_string("last_words");
     if (!last_words.empty() && !node.wait_for_topics({"/diagnostics"}, std::chrono::seconds(60)))
       throw std::runtime_error("no subscriber of /diagnostics");
-    node.every(period, [pub, step, hang_s, last_words, &node] {
+    node.every(period, [pub, step, hang_s, hung, last_words, &node] {
       if (!last_words.empty()) {
         node.set_value("last_words", last_words);
         node.shutdown(0);
         return;
       }
-      if (hang_s > 0 && *step == 0) {
+      if (hang_s > 0 && !*hung) {
+        *hung = true;
         node.log().info("hanging in a callback for ", hang_s, " s");
         std::this_thread::sleep_for(std::chrono::duration<double>(hang_s));
       }
