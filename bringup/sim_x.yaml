@@ -81,6 +81,8 @@ components:
     params: config/replay.yaml
     # Wait until the whole chain is connected before the first frame; keep the stream position.
     # image/<camera> as conbe-camera's publish_image, 10 of 30 fps: the dashboard's and Foxglove's camera views.
-    overrides: ["graph_topics:=[dopamine, motivation, factors, emotion, behavior, joint_targets/arm, joint_targets/head]",
+    # The run is done once motion has applied the last frame (motion/applied), as in sim.yaml.
+    overrides: ["graph_topics:=[dopamine, motivation, factors, emotion, behavior, joint_targets/arm, joint_targets/head, motion/applied]",
+                "terminal_topics:=[motion/applied]",
                 "state_file:=${run_dir}/replay_position.yaml", "publish_image:=true", "image_every:=3"]
     on_exit: shutdown              # the end of the dataset ends the run
