@@ -22,15 +22,16 @@ using conbe::testing::bin;
 using conbe::testing::Process;
 using namespace std::chrono_literals;
 
-// Not conbe's parser: the plain C Cyclone DDS peer of the interop test takes no arguments, and the
-// fuzzer's command line is libFuzzer's.
-const std::set<std::string> kForeign = {"conbe-interop-cyclone", "conbe-fuzz-status-parser", "conbe-fuzz-mcap-reader"};
+// Not conbe's parser: the plain C Cyclone DDS peer of the interop test takes no arguments, and every
+// fuzz target's (conbe_add_fuzzer: conbe-fuzz-*) command line is libFuzzer's.
+const std::set<std::string> kForeign = {"conbe-interop-cyclone"};
+bool foreign(const std::string& name) { return kForeign.count(name) || name.rfind("conbe-fuzz-", 0) == 0; }
 
 std::vector<std::string> executables() {
   std::vector<std::string> names;
   for (const auto& entry : std::filesystem::directory_iterator(CONBE_BIN_DIR)) {
     const std::string name = entry.path().filename().string();
-    if (name.rfind("conbe-", 0) == 0 && entry.is_regular_file() && !kForeign.count(name)) names.push_back(name);
+    if (name.rfind("conbe-", 0) == 0 && entry.is_regular_file() && !foreign(name)) names.push_back(name);
   }
   std::sort(names.begin(), names.end());
   return names;
