@@ -219,7 +219,7 @@ TEST_F(CognitionProcess, PublishesTheLibrarysFactorsForEachJoinedFrame) {
   const auto s = settings();
   const auto library = conbe::cognition::make_cognition(s);
   expect_same_as_library(got, library, s.ranges, joined);
-  EXPECT_EQ(p.stop(), 0) << p.output();
+  EXPECT_EQ(p.stop(20s), 0) << p.output();
 }
 
 TEST_F(CognitionProcess, LoadsSavedMapsInsteadOfTraining) {
@@ -242,7 +242,8 @@ TEST_F(CognitionProcess, LoadsSavedMapsInsteadOfTraining) {
   }
   const auto got = feeder.wait_for(sent.size(), 30s);
   expect_same_as_library(got, library, s.ranges, sent);
-  EXPECT_EQ(p.stop(), 0) << p.output();
+  // 20 s: in a full run at load its orderly stop once took longer than the default 5 s (SIGKILL, 137).
+  EXPECT_EQ(p.stop(20s), 0) << p.output();
 }
 
 TEST_F(CognitionProcess, MalformedPatternFileStopsItWithFileAndLine) {

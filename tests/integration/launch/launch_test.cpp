@@ -309,15 +309,17 @@ TEST_F(Launch, CleansSharedMemoryThatACrashedFastDdsProcessLeft) {
   std::set<std::string> victims_files;
   {
     Process victim({bin("conbe-monitor"), "hz", "nothing"});
-    // Its segment (fastrtps_<16 hex>) and a port (fastrtps_port<N>), both new.
-    const auto maps_new = [&](bool port) {
+    // Its segment (fastrtps_<16 hex>, a new name every time). Its ports (fastrtps_port<N>) may
+    // reuse files that earlier processes left (senders' ports no cleaner removes), so they are the
+    // victim's leftovers only when new.
+    const auto maps_new_segment = [&] {
       return std::any_of(victims_files.begin(), victims_files.end(), [&](const std::string& f) {
-        return (f.rfind("fastrtps_port", 0) == 0) == port && !before.count(f);
+        return f.rfind("fastrtps_port", 0) != 0 && !before.count(f);
       });
     };
     ASSERT_TRUE(wait_until([&] {
       victims_files = mapped_by(victim.pid());
-      return maps_new(true) && maps_new(false);
+      return maps_new_segment();
     })) << "the monitor mapped no segment and port of its own";
     victim.signal(SIGKILL);
     victim.wait(10s);
