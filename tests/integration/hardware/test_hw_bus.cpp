@@ -432,17 +432,28 @@ TEST_P(HwBus, PublishesJointStatesServoStatesAndLogsFrameToBusLatency) {
   std::string line;
   std::getline(csv, line);
   EXPECT_EQ(line, "frame_seq,source_publish_time_ns,write_time_ns");
+  // One row per target frame that reached the bus. Targets are newest-only (Qos::Command), so on a
+  // loaded machine two of the ten may arrive within one bus cycle and only the newer is written
+  // (9 rows, once in a full run): every row is one of ours, in order, and the last always arrives.
   int rows = 0;
+  unsigned long long last_seq = 0;
   while (std::getline(csv, line)) {
     unsigned long long seq = 0;
     long long pub = 0, wr = 0;
     ASSERT_EQ(std::sscanf(line.c_str(), "%llu,%lld,%lld", &seq, &pub, &wr), 3) << line;
     EXPECT_GE(seq, 10u);
+    EXPECT_LE(seq, 19u);
+    if (rows > 0) {
+      EXPECT_GT(seq, last_seq);
+    }
     EXPECT_GT(wr, pub);  // how long is measured (latency_p50_ms, docs/hardware.md), not asserted
+    last_seq = seq;
     ++rows;
   }
-  EXPECT_EQ(rows, 10);
-  EXPECT_GT(summary_value(hw.output(), "latency_samples"), 9);
+  EXPECT_GE(rows, 1);
+  EXPECT_LE(rows, 10);
+  EXPECT_EQ(last_seq, 19u) << "the newest target never reached the bus";
+  EXPECT_GE(summary_value(hw.output(), "latency_samples"), rows);
 }
 
 // Protocol 2.0 only: a hardware error the physics does not produce (an electrical shock on the
