@@ -62,6 +62,13 @@ TxResult Bus::send_only(const Bytes& packet) {
   return TxResult::Ok;
 }
 
+IoResult Bus::receive_more(Clock::time_point deadline, size_t& n) {
+  const IoResult io = transport_->read_some(rx_, n, deadline);
+  if (n > 0) parser_.push(std::span<const uint8_t>(rx_.data(), n));
+  if (io == IoResult::Error) ++totals_.io_errors;
+  return io;
+}
+
 TxResult Bus::start_request(const Bytes& packet, Clock::time_point deadline) {
   parser_.reset();
   transport_->discard_input();
@@ -104,12 +111,8 @@ TxResult Bus::transact(uint8_t id, const Bytes& packet, size_t reply_params, Rep
       ParseResult pr = parser_.next(frame);
       if (pr == ParseResult::NeedMore) {
         size_t n = 0;
-        const IoResult io = transport_->read_some(rx_, n, deadline);
-        if (n > 0) parser_.push(std::span<const uint8_t>(rx_.data(), n));
-        if (io == IoResult::Error) {
-          ++totals_.io_errors;
-          return TxResult::IoError;
-        }
+        const IoResult io = receive_more(deadline, n);
+        if (io == IoResult::Error) return TxResult::IoError;
         if (io == IoResult::Timeout && n == 0) {
           ++info.counters.timeouts;
           ++totals_.timeouts;
@@ -237,12 +240,8 @@ TxResult Bus::sync_read(uint16_t address, uint16_t length, std::span<const uint8
     const ParseResult pr = parser_.next(frame);
     if (pr == ParseResult::NeedMore) {
       size_t n = 0;
-      const IoResult io = transport_->read_some(rx_, n, deadline);
-      if (n > 0) parser_.push(std::span<const uint8_t>(rx_.data(), n));
-      if (io == IoResult::Error) {
-        ++totals_.io_errors;
-        return TxResult::IoError;
-      }
+      const IoResult io = receive_more(deadline, n);
+      if (io == IoResult::Error) return TxResult::IoError;
       if (io == IoResult::Timeout && n == 0) break;
       continue;
     }

@@ -138,6 +138,9 @@ class Bus {
   [[nodiscard]] TxResult send_only(const Bytes& packet);
   /// Clears the parser and the port's input, and sends `packet`, as every request starts.
   [[nodiscard]] TxResult start_request(const Bytes& packet, Clock::time_point deadline);
+  /// Reads what the line has until `deadline` into the parser; `n`: bytes read. An I/O error is
+  /// counted here (totals_.io_errors). Shared by the single-reply and the SYNC_READ waits.
+  [[nodiscard]] IoResult receive_more(Clock::time_point deadline, size_t& n);
   void count_reply_error(ServoInfo& info, uint8_t error);
 
   Transport* transport_;  // never null
