@@ -47,6 +47,7 @@ add_library(conbe_runtime STATIC
   src/timer_schedule.cpp
   src/executor.cpp
   src/discovery_graph.cpp
+  src/pairing_gate.cpp
   src/pairing_watch.cpp
   src/discovery_listener.cpp
   src/ros_discovery_info.cpp

@@ -430,6 +430,9 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i)
     if (std::strcmp(argv[i], "--all") == 0 || std::strncmp(argv[i], "--all=", 6) == 0) plays_all = true;
   options.heartbeat = !plays_all;
+  // No frame into a pair of components that never paired, wherever it is (pairing_gate.hpp); --all
+  // plays a recorded run's /diagnostics, and has no chain to protect.
+  options.gates_pairing = !plays_all;
   // Read once the command line is parsed (the flags are set) and the parameters loaded.
   const RecordingChoice played_recording = [&](const conbe::rt::Parameters& p) -> std::optional<PlayedRecording> {
     if (!all_file.empty()) return PlayedRecording{all_file, topics_flag};
@@ -548,11 +551,12 @@ int main(int argc, char** argv) {
           node.log().warn("the pipeline is not connected yet; playing anyway");
         }
       }
-      // A component that discovery shows but that never paired with us (Fast DDS left the pair's
-      // discovery stalled) would miss every frame: none is played until each one paired. A stall
-      // gets us or it restarted meanwhile (components/runtime/src/pairing_watch.hpp).
+      // A component that discovery shows but that never paired with us, or with another component
+      // (Fast DDS left the pair's discovery stalled), would miss every frame: none is played until
+      // every pair on this host paired. A stall gets one side restarted meanwhile
+      // (components/runtime/src/pairing_watch.hpp, pairing_gate.hpp).
       if (!node.wait_until_paired(timeout) && node.ok())
-        node.log().warn("a component discovery shows has not paired with us yet; playing anyway");
+        node.log().warn("a pair of components discovery shows has not paired yet; playing anyway");
       if (!node.ok()) return;
     }
     // Discovery shows endpoints before the other participants have matched them to each other (and

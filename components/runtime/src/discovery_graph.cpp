@@ -136,6 +136,13 @@ std::vector<PairingPeer> DiscoveryGraph::pairing_peers(const std::string& self_p
   return out;
 }
 
+bool DiscoveryGraph::has_writer(const std::string& prefix, const std::string& topic) const {
+  std::lock_guard lock(mutex_);
+  for (const auto& [guid, e] : endpoints_)
+    if (e.is_publisher && e.topic == topic && guid.compare(0, guid.find('|'), prefix) == 0) return true;
+  return false;
+}
+
 int DiscoveryGraph::readers_of(const std::string& topic) const {
   std::lock_guard lock(mutex_);
   int n = 0;

@@ -71,6 +71,8 @@ class DiscoveryGraph {
   /// was ever shown (pairing_watch.hpp). `secured`: whether this participant is (a secured peer
   /// never pairs with one that is not).
   [[nodiscard]] std::vector<PairingPeer> pairing_peers(const std::string& self_prefix, bool secured) const;
+  /// Whether discovery shows a writer of the participant `prefix` on the DDS topic.
+  [[nodiscard]] bool has_writer(const std::string& prefix, const std::string& topic) const;
   /// How many readers of the DDS topic discovery shows (this participant's own included).
   [[nodiscard]] int readers_of(const std::string& topic) const;
   /// Waits until every topic has a publisher and a subscriber, the timeout passes (false) or

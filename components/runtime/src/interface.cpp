@@ -170,6 +170,9 @@ ComponentInterface resolve_interface(const std::string& component, const Interfa
   out.topics.push_back(runtime_topic(Direction::Publish, "ros_discovery_info",
                                      "rmw_dds_common::msg::dds_::ParticipantEntitiesInfo_", Qos::State,
                                      "the ROS graph: this node's readers and writers"));
+  if (runtime.pairing_gate)
+    out.topics.push_back(runtime_topic(Direction::Subscribe, "rt/diagnostics", "diagnostic_msgs::msg::dds_::DiagnosticArray_",
+                                       Qos::Diagnostics, "every component's heartbeat: whom it has paired with (the pairing gate)"));
   if (runtime.observer)
     out.topics.push_back(runtime_topic(Direction::Subscribe, "ros_discovery_info",
                                        "rmw_dds_common::msg::dds_::ParticipantEntitiesInfo_", Qos::State,

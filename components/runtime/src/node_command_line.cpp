@@ -33,7 +33,7 @@ NodeCommandLine parse_node_command_line(const std::string& name, Parameters& par
   InterfaceCommandLine interface_cli(cli.app(), options.interface);
   if (const auto exit_code = cli.parse(argc, argv)) throw ExitRequested(*exit_code);
   params.load(cli.params_file(), cli.overrides());
-  out.declared = interface_cli.resolve(name, params, {options.heartbeat, options.observer});
+  out.declared = interface_cli.resolve(name, params, {options.heartbeat, options.observer, options.gates_pairing});
   if (interface_cli.printed()) throw ExitRequested(0);
   return out;
 }

@@ -91,6 +91,13 @@ NodeImpl::NodeImpl(std::string name, Parameters params, int argc, char** argv, c
                           graph_listener_.get());
     }
     if (options_.heartbeat) start_heartbeat();
+    if (options_.gates_pairing && dds_config_.discovery != Discovery::Server)
+      gate_source_ = make_reader(
+          Node::dds_topic_name("/diagnostics"), Qos::Diagnostics, type_info<diagnostic_msgs::msg::DiagnosticArray>(),
+          [this](const void* sample, const SampleOrigin&) {
+            on_pairing_report(*static_cast<const diagnostic_msgs::msg::DiagnosticArray*>(sample));
+          },
+          false, true);
     // Not through a discovery server: a client learns of a peer's endpoints only where their topics
     // meet (Discovery Server v2 shares what is relevant to each client), so a peer without any is
     // no sign of a stall there.
@@ -171,8 +178,9 @@ size_t NodeImpl::make_reader(const std::string& dds_name, Qos qos, const TypeInf
 }
 
 size_t NodeImpl::make_reader(const std::string& dds_name, Qos qos, const TypeInfo& type,
-                             std::function<void(const void*, const SampleOrigin&)> cb, bool with_origin) {
-  if (declared_) check_declared(*declared_, Direction::Subscribe, dds_name, type.name, qos);
+                             std::function<void(const void*, const SampleOrigin&)> cb, bool with_origin,
+                             bool runtime_own) {
+  if (declared_ && !runtime_own) check_declared(*declared_, Direction::Subscribe, dds_name, type.name, qos);
   const Conversion conv = conversion(type, dds_->registered_raw(type.name));
   auto entry = std::make_unique<ReaderEntry>();
   entry->topic = dds_name;
@@ -415,6 +423,10 @@ void NodeImpl::start_heartbeat() {
 
 bool NodeImpl::wait_until_paired(std::chrono::milliseconds timeout) {
   if (dds_config_.discovery == Discovery::Server) return true;  // no sign there (the constructor says why)
+  // Gating every pair: long enough for the watch to heal one (a restarted side also has to come up).
+  constexpr std::chrono::seconds kRestartAndRejoin{5};
+  if (gate_source_)
+    timeout = std::max(timeout, std::chrono::duration_cast<std::chrono::milliseconds>(2 * pairing_->timeout() + kRestartAndRejoin));
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   // A peer unknown yet is not paired either: every live participant announces itself each second
   // (leaseDuration_announcementperiod, dds_entities.cpp), so after that long since our participant
@@ -426,6 +438,22 @@ bool NodeImpl::wait_until_paired(std::chrono::milliseconds timeout) {
     for (const auto& p : graph_.pairing_peers(guid_prefix(dds_->participant_guid()), secured_))
       all = all && (p.paired || !p.conbe || p.refused || p.host != self_.host);
     const auto now = std::chrono::steady_clock::now();
+    if (all && now >= all_announced && gate_source_) {
+      // Before spin() the heartbeats wait in their reader: taken here.
+      {
+        std::lock_guard lock(callback_mutex_);
+        callback_owner_ = std::this_thread::get_id();
+        drain(*gate_source_);
+        callback_owner_ = std::thread::id();
+      }
+      const auto waits_for = gate_waits_for();
+      all = !waits_for;
+      // Said once it lasts longer than a healthy start-up, then every 5 s: which pair holds the frames.
+      if (waits_for && now >= all_announced + std::chrono::seconds(3) && now >= gate_reported_at_ + std::chrono::seconds(5)) {
+        log_.warn("waiting before the first frame: ", *waits_for);
+        gate_reported_at_ = now;
+      }
+    }
     if (all && now >= all_announced) return true;
     if (now >= deadline) return false;
     if (now >= next_check) {
@@ -435,6 +463,42 @@ bool NodeImpl::wait_until_paired(std::chrono::milliseconds timeout) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   return false;
+}
+
+std::set<long> NodeImpl::paired_pids_on_host() const {
+  std::set<long> out;
+  for (const auto& p : graph_.pairing_peers(guid_prefix(dds_->participant_guid()), secured_))
+    if (p.paired && p.conbe && p.host == self_.host) out.insert(p.pid);
+  return out;
+}
+
+void NodeImpl::on_pairing_report(const diagnostic_msgs::msg::DiagnosticArray& array) {
+  for (const auto& status : array.status()) {
+    std::optional<long> pid;
+    std::optional<std::set<long>> paired;
+    for (const auto& kv : status.values()) {
+      if (kv.key() == "pid") pid = std::atol(kv.value().c_str());
+      if (kv.key() == kPairedPidsKey) paired = parse_pids(kv.value());
+    }
+    if (!pid || !paired || status.hardware_id() != self_.host) continue;
+    std::lock_guard lock(gate_mutex_);
+    pairing_reports_[*pid] = std::move(*paired);
+  }
+}
+
+std::optional<std::string> NodeImpl::gate_waits_for() {
+  std::vector<GateMember> members{{name_, self_.pid, false, std::nullopt}};
+  std::lock_guard lock(gate_mutex_);
+  const std::string diagnostics = Node::dds_topic_name("/diagnostics");
+  for (const auto& p : graph_.pairing_peers(guid_prefix(dds_->participant_guid()), secured_)) {
+    // A monitoring participant's pairs do not change what the robot computes (and its stall is not
+    // one the watch heals from the robot's side): only the robot's components are gated.
+    if (!p.conbe || p.observer || p.refused || p.host != self_.host) continue;
+    GateMember m{p.name, p.pid, graph_.has_writer(p.prefix, diagnostics), std::nullopt};
+    if (const auto r = pairing_reports_.find(p.pid); r != pairing_reports_.end()) m.paired_pids = r->second;
+    members.push_back(std::move(m));
+  }
+  return unpaired_pair(members);
 }
 
 void NodeImpl::check_pairing() {
@@ -469,7 +533,10 @@ void NodeImpl::check_pairing() {
 /// The component's status, its counts and values, on /diagnostics.
 void NodeImpl::publish_diagnostics(bool final) {
   std::lock_guard lock(mutex_);
-  auto array = diagnostics_message(report(false), wall_clock_ns(), final);
+  NodeReport r = report(false);
+  // For a gating component's pairing gate (pairing_gate.hpp); no sign through a discovery server.
+  if (dds_config_.discovery != Discovery::Server) r.values[kPairedPidsKey] = format_pids(paired_pids_on_host());
+  auto array = diagnostics_message(r, wall_clock_ns(), final);
   diagnostics_->write(&array);
 }
 

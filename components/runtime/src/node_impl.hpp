@@ -9,6 +9,7 @@
 #include "discovery_listener.hpp"
 #include "executor.hpp"
 #include "heartbeat.hpp"
+#include "pairing_gate.hpp"
 #include "pairing_watch.hpp"
 #include "reader.hpp"
 #include "ros_discovery_info.hpp"
@@ -23,6 +24,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <string>
 #include <thread>
 #include <vector>
@@ -43,7 +45,8 @@ class NodeImpl {
   /// A subscription; returns its executor source.
   size_t make_reader(const std::string& dds_name, Qos qos, const TypeInfo& type, std::function<void(const void*)> cb);
   size_t make_reader(const std::string& dds_name, Qos qos, const TypeInfo& type,
-                     std::function<void(const void*, const SampleOrigin&)> cb, bool with_origin);
+                     std::function<void(const void*, const SampleOrigin&)> cb, bool with_origin,
+                     bool runtime_own = false);  // one of the runtime's topics (interface.cpp): not the component's to declare
   /// Node::unsubscribe: false if `source` is no subscription (any more).
   bool unsubscribe(size_t source);
 
@@ -81,6 +84,12 @@ class NodeImpl {
   void start_heartbeat();
   /// Every second: a peer discovery found but never paired with (pairing_watch.hpp).
   void check_pairing();
+  /// The pids of the participants on this host that discovery shows paired with this one.
+  [[nodiscard]] std::set<long> paired_pids_on_host() const;
+  /// The gating component's heartbeat reader (NodeOptions::gates_pairing).
+  void on_pairing_report(const diagnostic_msgs::msg::DiagnosticArray& array);
+  /// What the pairing gate waits for (pairing_gate.hpp), or nullopt when it is open.
+  [[nodiscard]] std::optional<std::string> gate_waits_for();
 
   void publish_diagnostics(bool final);
   void publish_final_diagnostics();
@@ -90,6 +99,11 @@ class NodeImpl {
   DdsConfig dds_config_;
   ParticipantRecord self_;
   std::unique_ptr<PairingWatch> pairing_;
+  /// NodeOptions::gates_pairing: each component's newest `paired_pids`, by its pid (pairing_gate.hpp).
+  std::mutex gate_mutex_;
+  std::map<long, std::set<long>> pairing_reports_;
+  std::optional<size_t> gate_source_;  // the heartbeat reader's executor source
+  std::chrono::steady_clock::time_point gate_reported_at_{};  // when the gate last said what it waits for
   std::mutex pairing_mutex_;
   std::chrono::steady_clock::time_point created_at_;  // when the participant came up  // check_pairing runs on the spin thread, or in wait_until_paired before spin()
   bool secured_ = false;  // DDS Security on for this participant

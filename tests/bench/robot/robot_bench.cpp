@@ -42,6 +42,22 @@ int64_t wall_ns() {
       .count();
 }
 
+/// What one of the launcher's components cost over the measured window.
+struct ProcessCost {
+  std::string name;
+  double cpu_s;
+  long rss_kb;
+  long pss_kb;
+};
+
+/// The executable's name, as the kernel keeps it (/proc/PID/comm, at most 15 characters).
+std::string process_name(pid_t pid) {
+  std::ifstream comm("/proc/" + std::to_string(pid) + "/comm");
+  std::string name;
+  std::getline(comm, name);
+  return name.empty() ? std::to_string(pid) : name;
+}
+
 /// Every process whose parent is `parent` (the launcher's components).
 std::vector<pid_t> children_of(pid_t parent) {
   std::vector<pid_t> out;
@@ -164,12 +180,17 @@ int main(int argc, char** argv) {
   std::this_thread::sleep_for(10s);
   double cpu_s = 0;
   long rss_kb = 0, pss_kb = 0;
-  for (pid_t p : components) {
-    cpu_s += conbe::testing::cpu_seconds(p) - cpu0_s[p];
-    rss_kb += std::max(0L, conbe::testing::memory_kb(p, "Rss"));
-    pss_kb += std::max(0L, conbe::testing::memory_kb(p, "Pss"));
-  }
   const double measured_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::vector<ProcessCost> costs;
+  for (pid_t p : components) {
+    ProcessCost c{process_name(p), conbe::testing::cpu_seconds(p) - cpu0_s[p],
+                  std::max(0L, conbe::testing::memory_kb(p, "Rss")), std::max(0L, conbe::testing::memory_kb(p, "Pss"))};
+    cpu_s += c.cpu_s;
+    rss_kb += c.rss_kb;
+    pss_kb += c.pss_kb;
+    costs.push_back(std::move(c));
+  }
+  std::sort(costs.begin(), costs.end(), [](const ProcessCost& a, const ProcessCost& b) { return a.cpu_s > b.cpu_s; });
   const double cpu_percent = 100.0 * cpu_s / measured_s;
   const auto live_code = live.wait(120s);
   const Latency lat = read_latency(dir.file("latency.csv"));
@@ -230,6 +251,9 @@ int main(int argc, char** argv) {
       std::printf("    %-13s %-20s p50 %7.0f us  p99 %7.0f us  %ld frames\n", s.component.c_str(), s.topic.c_str(),
                   s.p50_us, s.p99_us, s.samples);
   std::printf("  CPU of all %zu processes together: %.1f %% of one core\n", components.size(), cpu_percent);
+  for (const ProcessCost& c : costs)
+    std::printf("    %-22s CPU %5.1f %%   RSS %6.1f MB   PSS %6.1f MB\n", c.name.c_str(), 100.0 * c.cpu_s / measured_s,
+                static_cast<double>(c.rss_kb) / 1024.0, static_cast<double>(c.pss_kb) / 1024.0);
   std::printf("  memory of all processes: RSS %.1f MB (PSS %.1f MB, shared library pages counted once)\n",
               static_cast<double>(rss_kb) / 1024.0, static_cast<double>(pss_kb) / 1024.0);
   std::printf("  launch -> first frame-derived goal on the bus: %.2f s\n",

@@ -113,6 +113,31 @@ TEST_F(RecordingReplay, PlaysNoFrameIntoAPairThatIsNotThere) {
   EXPECT_TRUE(hand.empty()) << hand.size() << " frames played into the unpaired graph";
 }
 
+// Every pair of components on the host, not only replay's own (pairing_gate.hpp): "aloof" has paired
+// with replay (its heartbeat is heard) but says it has paired with nobody. No frame is played while
+// it says so; once it is gone (as a restarted side of a stalled pair goes), replay plays.
+TEST_F(RecordingReplay, PlaysNoFrameWhileAnotherPairOnTheHostHasNotPaired) {
+  Process aloof({bin("conbe-test-mute-participant"), "--reports-no-pairs"});
+  ASSERT_TRUE(aloof.wait_for_output("aloof participant up", 20s)) << aloof.output();
+  conbe::testing::TestNode t("replay_gate_listener");
+  std::vector<Features> hand;
+  t.collect("features/hand", conbe::rt::Qos::Pipeline, hand);
+  t.start();
+  // No chain to wait for (terminal_topics empty): only the pairs.
+  Process replay({bin("conbe-replay"), "--inputs", file, "mode:=scaled", "speed:=10", "terminal_topics:=[]"});
+  ASSERT_TRUE(replay.wait_for_output(
+      "waiting before the first frame: aloof (pid " + std::to_string(aloof.pid()) + ") has not paired with", 60s))
+      << replay.output();
+  {
+    std::lock_guard lock(t.mutex());
+    EXPECT_TRUE(hand.empty()) << hand.size() << " frames played while a pair was not paired";
+  }
+  EXPECT_EQ(aloof.stop(), 0) << aloof.output();
+  ASSERT_EQ(replay.wait(60s), 0) << replay.output();
+  EXPECT_EQ(replay.output().find("playing anyway"), std::string::npos) << replay.output();
+  EXPECT_TRUE(t.wait(5s, [&] { return hand.size() == kFrames; })) << hand.size();
+}
+
 TEST_F(RecordingReplay, StepPlaysOneHandFramePerLineThenEndsWithStdin) {
   conbe::testing::TestNode t("replay_step_listener");
   std::vector<Features> head, hand;

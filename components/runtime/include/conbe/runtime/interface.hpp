@@ -108,6 +108,7 @@ struct ComponentInterface {
 struct RuntimeTopics {
   bool heartbeat = true;  // /diagnostics
   bool observer = false;  // subscribes ros_discovery_info
+  bool pairing_gate = false;  // subscribes /diagnostics (NodeOptions::gates_pairing)
 };
 
 /// "rt/conbe/x" for "x", "rt/x" for "/x" (a declaration's topic "*" alone is every DDS topic).

@@ -145,6 +145,10 @@ struct NodeOptions {
   bool install_signal_handlers = true;
   bool heartbeat = true;  // 1 Hz diagnostics; off for pure tools such as conbe-monitor
   bool observer = false;  // sees every endpoint of the domain, also through a discovery server (monitor)
+  /// wait_until_paired also waits until every pair of components on this host has paired, as each
+  /// reports in its heartbeat (subscribes /diagnostics; components/runtime/src/pairing_gate.hpp).
+  /// Replay, so that no frame is played into a pair that is not there, wherever it is.
+  bool gates_pairing = false;
   /// The component's declared topics (interface.hpp): a publisher or subscription it does not
   /// declare is an InterfaceError; --help lists them, --interface prints them. None: unchecked
   /// (test rigs and benchmarks that make a Node themselves).
@@ -209,6 +213,9 @@ class Node {
   /// whether they all paired. Meanwhile the pairing watch runs here too (a pair that never pairs
   /// gets this component or its peer restarted: components/runtime/src/pairing_watch.hpp). Replay
   /// uses it before its first frame, so that no frame is played into a pair that is not there.
+  /// With NodeOptions::gates_pairing, until every pair of components on this host has paired too;
+  /// the timeout is then at least long enough for the watch to heal a stalled pair (twice its
+  /// timeout and a restart).
   bool wait_until_paired(std::chrono::milliseconds timeout);
   /// Every endpoint discovered so far (this participant's own included).
   [[nodiscard]] std::vector<EndpointInfo> endpoints() const;
