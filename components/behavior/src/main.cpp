@@ -52,8 +52,10 @@ struct BehaviorProcess {
     out.selected(static_cast<uint8_t>(step.selected));
     out.emotion(emotion.expressed());
     out.step(step.step);
-    matrix_pub.publish(to_message(model.transition(), factors.frame()));
+    // The state first: it is the next stage's input; the matrix only watchers read (the frame's
+    // path to the bus was 0.3 ms longer behind it, issue 18).
     behavior_pub.publish(out);
+    matrix_pub.publish(to_message(model.transition(), factors.frame()));
     node.set_value("step", static_cast<double>(step.step));
     node.set_value("selected", std::string(conbe::name(step.selected)));
     node.set_value("join_dropped", static_cast<double>(join.dropped()));

@@ -404,6 +404,11 @@ std::set<uint32_t> Bridge::subscribed_channels() const {
   return out;
 }
 
+void Bridge::stopped_reading(uint32_t channel_id) {
+  std::lock_guard lock(mutex_);
+  latched_.erase(channel_id);
+}
+
 std::optional<Channel> Bridge::channel(uint32_t id) const {
   std::lock_guard lock(mutex_);
   const Channel* c = table_.find(id);

@@ -72,10 +72,6 @@ std::vector<br::ParameterValue> declared_parameters(const conbe_msgs::msg::NodeP
   return out;
 }
 
-/// Images are big: their DDS readers are made only once a client wants them; every other topic is
-/// read as soon as it appears (for the frame time and the latched values).
-bool read_on_demand(const br::Channel& c) { return c.schema_name == "sensor_msgs/msg/Image"; }
-
 /// What this component publishes and subscribes (conbe/runtime/interface.hpp): the runtime refuses
 /// any other topic, --help lists them, conbe-launch checks a launch file's wiring with them.
 conbe::rt::Interface declared_topics() {
@@ -170,47 +166,46 @@ int main(int argc, char** argv) {
     node.log().info("serving foxglove.websocket.v1 and the dashboard on ", so.address, ":", server->port(),
                     bo.client_publish ? " (client publishing ALLOWED)" : " (read-only)");
 
-    // The DDS readers, made on the spin thread as the graph shows topics (and, for images, as
-    // clients want them). A reader stays for the process's life; a gone channel's samples are
-    // ignored by the Bridge until it comes back.
-    auto readers = std::make_shared<std::set<uint32_t>>();
-    auto pending = std::make_shared<std::map<uint32_t, br::Channel>>();  // on demand, not read yet
-    auto read = [&node, bridge, server, readers](const br::Channel& c) {
-      if (!readers->insert(c.id).second) return;
-      const uint32_t id = c.id;
-      node.subscribe_raw(c.dds_topic, c.dds_type, reader_qos(c), [bridge, server, id](const rt::RawMessage& m) {
-        bridge->on_sample(id, m.cdr, conbe::rt::steady_clock_ns());
-        server->wake();
-      });
+    // The DDS readers, made on the spin thread while at least one client subscribes to their
+    // channel and removed once none does: a bridge nobody watches takes no sample (on the sim robot
+    // it took 9 % of a core reading every topic for nobody, issue 18). A latched topic's newest
+    // sample comes with a new reader (transient local); the frame time follows the channels read.
+    auto channels = std::make_shared<std::map<uint32_t, br::Channel>>();  // advertised
+    auto readers = std::make_shared<std::map<uint32_t, rt::Subscription>>();
+    auto read_wanted = [&node, bridge, server, channels, readers] {
+      const auto wanted = bridge->subscribed_channels();
+      for (auto it = readers->begin(); it != readers->end();) {
+        if (wanted.count(it->first) && channels->count(it->first)) {
+          ++it;
+          continue;
+        }
+        node.unsubscribe(it->second);
+        bridge->stopped_reading(it->first);
+        it = readers->erase(it);
+      }
+      for (const uint32_t id : wanted) {
+        const auto c = channels->find(id);
+        if (c == channels->end() || readers->count(id)) continue;
+        readers->emplace(id, node.subscribe_raw(c->second.dds_topic, c->second.dds_type, reader_qos(c->second),
+                                                [bridge, server, id](const rt::RawMessage& m) {
+                                                  bridge->on_sample(id, m.cdr, conbe::rt::steady_clock_ns());
+                                                  server->wake();
+                                                }));
+      }
     };
-    auto poll = [&node, bridge, server, read, pending] {
+    auto poll = [&node, bridge, server, channels, read_wanted] {
       const auto update = bridge->on_graph(published_topics(node.endpoints(), node.name()));
       for (const auto& t : update.without_schema)
         node.log().warn("not advertised: ", t.dds_topic, " has type ", t.dds_type, ", which the schema registry does not know");
-      for (const auto& c : update.added) {
-        if (read_on_demand(c)) (*pending)[c.id] = c;
-        else read(c);
-      }
-      for (uint32_t id : bridge->subscribed_channels()) {
-        if (const auto it = pending->find(id); it != pending->end()) {
-          read(it->second);
-          pending->erase(it);
-        }
-      }
+      for (const auto& c : update.added) (*channels)[c.id] = c;
+      for (const uint32_t id : update.removed) channels->erase(id);
+      read_wanted();
       server->wake();
     };
     poll();
     node.every(std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(p.get_double("graph_period_s"))), poll);
-    // Images a client asked for get their reader sooner than the next graph poll.
-    node.every(std::chrono::milliseconds(50), [bridge, read, pending] {
-      if (pending->empty()) return;
-      for (uint32_t id : bridge->subscribed_channels()) {
-        if (const auto it = pending->find(id); it != pending->end()) {
-          read(it->second);
-          pending->erase(it);
-        }
-      }
-    });
+    // What clients subscribe to (or leave) is read (or no longer) sooner than the next graph poll.
+    node.every(std::chrono::milliseconds(50), read_wanted);
     // The bridge's own latency (sample from DDS -> frame handed to the socket) in its diagnostics.
     node.every(std::chrono::seconds(1), [&node, latency] {
       const auto s = latency->summary();

@@ -63,7 +63,7 @@ struct Camera {
     auto msg = processor->process(frame, seq, stamp_ns);
     msg.frame().source_publish_time_ns(conbe::rt::wall_clock_ns());
     features.publish(msg);
-    if (image) image->publish(conbe::vision::monitoring_image(frame, image_width, image_height, msg.frame().header()));
+    if (image && image->matched_subscribers() > 0) image->publish(conbe::vision::monitoring_image(frame, image_width, image_height, msg.frame().header()));
     ++seq;
     if (seq % 30 == 0) node->set_value("frames", static_cast<double>(seq));
   }

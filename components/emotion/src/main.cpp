@@ -59,8 +59,10 @@ int main(int argc, char** argv) {
                               for (std::size_t i = 0; i < conbe::kEmotionCount; ++i) out.probabilities()[i] = step.probabilities[i];
                               out.expressed(static_cast<uint8_t>(step.expressed));
                               out.step(step.step);
-                              matrix_pub.publish(to_message(model->transition(), factors.frame()));
+                              // The state first: it is the next stage's input; the matrix only watchers read (the frame's
+                              // path to the bus was 0.3 ms longer behind it, issue 18).
                               emotion_pub.publish(out);
+                              matrix_pub.publish(to_message(model->transition(), factors.frame()));
                               node.set_value("step", static_cast<double>(step.step));
                               node.set_value("expressed", std::string(conbe::name(step.expressed)));
                             });

@@ -208,10 +208,15 @@ int main(int argc, char** argv) {
     if (p->display) node.every(refresh, [p] { p->show(); });
     const auto publish = std::chrono::nanoseconds(static_cast<int64_t>(1e9 / pr.get_double("publish_hz")));
     const auto republish = std::chrono::nanoseconds(static_cast<int64_t>(1e9 / pr.get_double("min_publish_hz")));
-    node.every(publish, [p] {
-      if (p->dirty) p->render_and_publish(p->stamp);
+    // Headless with nobody reading eyes/image, nothing is drawn (the eyes' state still follows
+    // every input): a subscriber gets a picture within min_publish_hz's period.
+    const auto wanted = [p] { return p->display || p->pub.matched_subscribers() > 0; };
+    node.every(publish, [p, wanted] {
+      if (p->dirty && wanted()) p->render_and_publish(p->stamp);
     });
-    node.every(republish, [p] { p->render_and_publish(p->stamp); });
+    node.every(republish, [p, wanted] {
+      if (wanted()) p->render_and_publish(p->stamp);
+    });
     node.set_status(conbe::rt::Health::Ok, p->display ? "running, windows open" : "running, headless");
   }, conbe::rt::with_interface(conbe::rt::NodeOptions::described(
          "The eye simulator of thesis 3.1.2: emotion, behavior and gaze -> eyes/image (and windows)"),

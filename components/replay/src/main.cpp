@@ -204,7 +204,8 @@ struct Replay {
       frame->features.frame().source_publish_time_ns(conbe::rt::wall_clock_ns());
       publishers[frame->camera].publish(frame->features);
       // The monitoring image as conbe-camera publishes it, decimated: a viewer wants a few a second.
-      if (!image_publishers.empty() && frame->seq % image_every == 0)
+      // Made only while someone reads it (the bridge now reads a channel only for a client).
+      if (!image_publishers.empty() && frame->seq % image_every == 0 && image_publishers[frame->camera].matched_subscribers() > 0)
         image_publishers[frame->camera].publish(conbe::vision::monitoring_image(
             player->image(frame->camera), image_width, image_height, frame->features.frame().header()));
       ++published;

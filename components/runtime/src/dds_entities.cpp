@@ -139,7 +139,10 @@ DdsEntities::DdsEntities(const std::string& name, const DdsConfig& config, bool 
   std::optional<ZombiePortGuard> guard;
   if (config.shared_memory) guard.emplace();
   participant_ = factory->create_participant(config.domain_id, participant_qos(name, config, observer, self, security),
-                                             listener, dds::StatusMask::none());
+                                             listener,
+                                             // Every reader's and writer's matches (the pairing watch's endpoint
+                                             // pairs): their own listeners take data_available only.
+                                             dds::StatusMask::subscription_matched() << dds::StatusMask::publication_matched());
   // The security plugins say why on Fast DDS's log (an expired certificate, a signature that does
   // not verify); the message names the files they read.
   if (!participant_ && security)

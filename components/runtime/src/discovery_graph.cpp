@@ -37,6 +37,9 @@ void DiscoveryGraph::participant_removed(const GUID& guid) {
   first_seen_.erase(prefix);
   paired_.erase(prefix);
   for (auto it = endpoints_.begin(); it != endpoints_.end();) it = starts_with(it->first, prefix) ? endpoints_.erase(it) : std::next(it);
+  for (auto it = endpoint_seen_.begin(); it != endpoint_seen_.end();)
+    it = starts_with(it->first, prefix) ? endpoint_seen_.erase(it) : std::next(it);
+  for (auto it = matched_.begin(); it != matched_.end();) it = starts_with(it->second, prefix) ? matched_.erase(it) : std::next(it);
   forget_nodes(prefix);
   changed();
 }
@@ -53,8 +56,11 @@ void DiscoveryGraph::endpoint_discovered(bool removed, bool is_publisher, const 
   std::lock_guard lock(mutex_);
   if (removed) {
     endpoints_.erase(id);
+    endpoint_seen_.erase(id);
+    for (auto it = matched_.begin(); it != matched_.end();) it = it->second == id ? matched_.erase(it) : std::next(it);
   } else {
     endpoints_[id] = {topic, type, is_publisher, "", "", 0, id, reliable, transient_local, ""};
+    endpoint_seen_.emplace(id, std::chrono::steady_clock::now());
     paired_.insert(guid_prefix(guid));
   }
   changed();
@@ -66,12 +72,24 @@ void DiscoveryGraph::add_local(const GUID& guid, bool is_publisher, const std::s
   std::lock_guard lock(mutex_);
   participants_[guid_prefix(guid)] = self;
   endpoints_[id] = {topic, type, is_publisher, "", "", 0, id, qos != Qos::Sensor, qos == Qos::State || qos == Qos::StateAll, ""};
+  endpoint_seen_.emplace(id, std::chrono::steady_clock::now());
   changed();
 }
 
 void DiscoveryGraph::remove_local(const GUID& guid) {
+  const std::string id = to_string(guid);
   std::lock_guard lock(mutex_);
-  endpoints_.erase(to_string(guid));
+  endpoints_.erase(id);
+  endpoint_seen_.erase(id);
+  for (auto it = matched_.begin(); it != matched_.end();) it = it->first == id ? matched_.erase(it) : std::next(it);
+  changed();
+}
+
+void DiscoveryGraph::endpoint_matched(const GUID& local, const GUID& remote, bool matched) {
+  std::lock_guard lock(mutex_);
+  const auto pair = std::make_pair(to_string(local), to_string(remote));
+  if (matched) matched_.insert(pair);
+  else matched_.erase(pair);
   changed();
 }
 
@@ -131,6 +149,7 @@ std::vector<PairingPeer> DiscoveryGraph::pairing_peers(const std::string& self_p
     if (const auto a = authenticated_.find(prefix); a != authenticated_.end()) peer.refused = !a->second;
     if (!secured && !p.identity.empty()) peer.refused = true;
     peer.paired = paired_.count(prefix) > 0;
+    unmatched_endpoints(self_prefix, prefix, peer);
     out.push_back(peer);
   }
   return out;
@@ -141,6 +160,35 @@ bool DiscoveryGraph::has_writer(const std::string& prefix, const std::string& to
   for (const auto& [guid, e] : endpoints_)
     if (e.is_publisher && e.topic == topic && guid.compare(0, guid.find('|'), prefix) == 0) return true;
   return false;
+}
+
+void DiscoveryGraph::unmatched_endpoints(const std::string& self_prefix, const std::string& peer_prefix,
+                                         PairingPeer& peer) const {
+  if (self_prefix.empty() || self_prefix == peer_prefix) return;
+  // Keyed by GUID, whose text starts with its participant's prefix: each participant's endpoints are
+  // one range.
+  for (auto l = endpoints_.lower_bound(self_prefix); l != endpoints_.end() && starts_with(l->first, self_prefix); ++l) {
+    const auto& [local_id, local] = *l;
+    for (auto r = endpoints_.lower_bound(peer_prefix); r != endpoints_.end() && starts_with(r->first, peer_prefix); ++r) {
+      const auto& [remote_id, remote] = *r;
+      if (remote.is_publisher == local.is_publisher || remote.topic != local.topic || remote.type_name != local.type_name)
+        continue;
+      // What DDS matches: a reliable reader only a reliable writer, a transient-local reader only a
+      // transient-local writer.
+      const EndpointInfo& writer = local.is_publisher ? local : remote;
+      const EndpointInfo& reader = local.is_publisher ? remote : local;
+      if ((reader.reliable && !writer.reliable) || (reader.transient_local && !writer.transient_local)) continue;
+      if (matched_.count({local_id, remote_id})) continue;
+      const auto local_seen = endpoint_seen_.find(local_id);
+      const auto remote_seen = endpoint_seen_.find(remote_id);
+      if (local_seen == endpoint_seen_.end() || remote_seen == endpoint_seen_.end()) continue;
+      const auto since = std::max(local_seen->second, remote_seen->second);
+      if (peer.unmatched_since && *peer.unmatched_since <= since) continue;
+      peer.unmatched_since = since;
+      peer.unmatched = std::string("its ") + (remote.is_publisher ? "writer" : "reader") + " on " + remote.topic + " and our " +
+                       (local.is_publisher ? "writer" : "reader");
+    }
+  }
 }
 
 int DiscoveryGraph::readers_of(const std::string& topic) const {

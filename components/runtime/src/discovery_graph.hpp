@@ -73,6 +73,9 @@ class DiscoveryGraph {
   [[nodiscard]] std::vector<PairingPeer> pairing_peers(const std::string& self_prefix, bool secured) const;
   /// Whether discovery shows a writer of the participant `prefix` on the DDS topic.
   [[nodiscard]] bool has_writer(const std::string& prefix, const std::string& topic) const;
+  /// One of this participant's readers or writers matched (or unmatched) a remote endpoint
+  /// (on_subscription_matched / on_publication_matched).
+  void endpoint_matched(const GUID& local, const GUID& remote, bool matched);
   /// How many readers of the DDS topic discovery shows (this participant's own included).
   [[nodiscard]] int readers_of(const std::string& topic) const;
   /// Waits until every topic has a publisher and a subscriber, the timeout passes (false) or
@@ -84,6 +87,9 @@ class DiscoveryGraph {
 
  private:
   void forget_nodes(const std::string& prefix);
+  /// The oldest endpoint pair of this participant and `peer_prefix` that should match and has not
+  /// (into peer.unmatched_since / unmatched). Under mutex_.
+  void unmatched_endpoints(const std::string& self_prefix, const std::string& peer_prefix, PairingPeer& peer) const;
   void changed() { cv_.notify_all(); }
 
   mutable std::mutex mutex_;
@@ -93,6 +99,8 @@ class DiscoveryGraph {
   std::map<std::string, std::chrono::steady_clock::time_point> first_seen_;  // by GUID prefix
   std::set<std::string> paired_;  // GUID prefixes of which an endpoint was discovered
   std::map<std::string, EndpointInfo> endpoints_;          // by GUID
+  std::map<std::string, std::chrono::steady_clock::time_point> endpoint_seen_;  // by GUID: first discovered
+  std::set<std::pair<std::string, std::string>> matched_;  // (local endpoint, remote endpoint) GUIDs
   std::map<std::string, std::string> node_of_;             // endpoint GUID -> ROS node, from ros_discovery_info
 };
 

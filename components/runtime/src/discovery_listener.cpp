@@ -2,6 +2,9 @@
 
 #include "dds_handoff.hpp"
 
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+
 #include <cstdlib>
 
 namespace conbe::rt::detail {
@@ -67,6 +70,20 @@ void DiscoveryListener::on_subscriber_discovery(dds::DomainParticipant*, rtps::R
 void DiscoveryListener::on_publisher_discovery(dds::DomainParticipant*, rtps::WriterDiscoveryInfo&& info) {
   called_by_dds(this);
   record(graph_, info.status == rtps::WriterDiscoveryInfo::REMOVED_WRITER, true, info.info);
+}
+
+void DiscoveryListener::on_subscription_matched(dds::DataReader* reader, const dds::SubscriptionMatchedStatus& info) {
+  called_by_dds(this);
+  rtps::GUID_t remote;
+  rtps::iHandle2GUID(remote, info.last_publication_handle);
+  graph_.endpoint_matched(reader->guid(), remote, info.current_count_change > 0);
+}
+
+void DiscoveryListener::on_publication_matched(dds::DataWriter* writer, const dds::PublicationMatchedStatus& info) {
+  called_by_dds(this);
+  rtps::GUID_t remote;
+  rtps::iHandle2GUID(remote, info.last_subscription_handle);
+  graph_.endpoint_matched(writer->guid(), remote, info.current_count_change > 0);
 }
 
 }  // namespace conbe::rt::detail

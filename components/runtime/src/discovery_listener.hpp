@@ -27,6 +27,12 @@ class DiscoveryListener : public eprosima::fastdds::dds::DomainParticipantListen
                                eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override;
   void on_publisher_discovery(eprosima::fastdds::dds::DomainParticipant*,
                               eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override;
+  // This participant's own readers and writers matching remote ones (their listeners leave these
+  // statuses to the participant's), for the pairing watch's endpoint pairs.
+  void on_subscription_matched(eprosima::fastdds::dds::DataReader* reader,
+                               const eprosima::fastdds::dds::SubscriptionMatchedStatus& info) override;
+  void on_publication_matched(eprosima::fastdds::dds::DataWriter* writer,
+                              const eprosima::fastdds::dds::PublicationMatchedStatus& info) override;
 
  private:
   DiscoveryGraph& graph_;

@@ -436,7 +436,7 @@ bool NodeImpl::wait_until_paired(std::chrono::milliseconds timeout) {
   while (!executor_.stopped()) {
     bool all = true;
     for (const auto& p : graph_.pairing_peers(guid_prefix(dds_->participant_guid()), secured_))
-      all = all && (p.paired || !p.conbe || p.refused || p.host != self_.host);
+      all = all && ((p.paired && !p.unmatched_since) || !p.conbe || p.refused || p.host != self_.host);
     const auto now = std::chrono::steady_clock::now();
     if (all && now >= all_announced && gate_source_) {
       // Before spin() the heartbeats wait in their reader: taken here.
@@ -468,7 +468,7 @@ bool NodeImpl::wait_until_paired(std::chrono::milliseconds timeout) {
 std::set<long> NodeImpl::paired_pids_on_host() const {
   std::set<long> out;
   for (const auto& p : graph_.pairing_peers(guid_prefix(dds_->participant_guid()), secured_))
-    if (p.paired && p.conbe && p.host == self_.host) out.insert(p.pid);
+    if (p.paired && !p.unmatched_since && p.conbe && p.host == self_.host) out.insert(p.pid);
   return out;
 }
 
@@ -509,9 +509,14 @@ void NodeImpl::check_pairing() {
                                 graph_.pairing_peers(guid_prefix(dds_->participant_guid()), secured_), std::chrono::steady_clock::now());
   if (v.action == Action::None) return;
   std::ostringstream what;
-  what << "participant '" << v.peer.name << "' (pid " << v.peer.pid << ") was discovered " << std::fixed
-       << std::setprecision(1) << v.waited_s << " s ago and discovery still shows none of its endpoints: the two "
-       << "never paired (Fast DDS left this pair's handshake or endpoint discovery stalled)";
+  what << "participant '" << v.peer.name << "' (pid " << v.peer.pid << ") ";
+  if (v.peer.paired)
+    what << std::fixed << std::setprecision(1) << v.peer.unmatched << " were discovered " << v.waited_s
+         << " s ago and never matched (Fast DDS left this endpoint pair's matching stalled)";
+  else
+    what << "was discovered " << std::fixed << std::setprecision(1) << v.waited_s
+         << " s ago and discovery still shows none of its endpoints: the two never paired (Fast DDS left this pair's "
+            "handshake or endpoint discovery stalled)";
   switch (v.action) {
     case Action::RestartSelf:
       log_.error(what.str(), "; exiting (code ", kUnpairedExitCode,

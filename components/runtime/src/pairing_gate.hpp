@@ -18,7 +18,8 @@
 namespace conbe::rt::detail {
 
 /// The diagnostics key under which a component lists the pids of the participants on its host
-/// that it has paired with ("412,415,433").
+/// that it has paired with, every endpoint pair of theirs and its own that should match matched
+/// ("412,415,433").
 inline constexpr const char* kPairedPidsKey = "paired_pids";
 
 /// A robot component on this host (not a monitoring one), as the gating component sees it.

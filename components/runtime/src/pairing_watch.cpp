@@ -19,11 +19,13 @@ PairingVerdict PairingWatch::look(const PairingSelf& self, const std::vector<Pai
                                   std::chrono::steady_clock::time_point now) {
   PairingVerdict first_report;
   for (const auto& peer : peers) {
-    if (!peer.conbe || peer.refused || peer.paired || peer.prefix == self.prefix) {
+    if (!peer.conbe || peer.refused || (peer.paired && !peer.unmatched_since) || peer.prefix == self.prefix) {
       reported_.erase(peer.prefix);
       continue;
     }
-    const auto waited = now - peer.discovered;
+    // Never paired: since it was discovered; paired but an endpoint pair never matched: since both
+    // endpoints were there.
+    const auto waited = now - (peer.paired ? *peer.unmatched_since : peer.discovered);
     if (waited < timeout_) continue;
     PairingVerdict v;
     v.peer = peer;

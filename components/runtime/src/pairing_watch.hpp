@@ -47,6 +47,11 @@ struct PairingPeer {
   int64_t started_ns = 0;                             // its participant's creation (conbe.started_ns)
   std::chrono::steady_clock::time_point discovered;  // when this side first discovered it
   bool paired = false;    // this side's discovery has shown an endpoint of it (now or before)
+  /// Since when one of its endpoints and one of this side's, which should match (same topic and
+  /// type, compatible QoS), have been discovered and not matched: Fast DDS left that endpoint
+  /// pair's (secure) matching stalled, while the participants did pair. Nullopt: all matched.
+  std::optional<std::chrono::steady_clock::time_point> unmatched_since;
+  std::string unmatched;  // that endpoint pair ("its writer on rt/conbe/behavior and our reader")
   bool refused = false;   // it will never pair with this side: the DDS Security handshake refused it,
                           // or it is secured and this side is not
 };

@@ -233,6 +233,37 @@ TEST(DiscoveryGraphPairing, APeerKeepsItsFirstSightingAndIsPairedOnceAnEndpointO
 }
 
 // A secured participant never pairs with this unsecured one: its identity token says so.
+TEST(DiscoveryGraphPairing, AnEndpointPairThatShouldMatchAndHasNotIsUnmatchedUntilItMatches) {
+  DiscoveryGraph graph;
+  ParticipantRecord self_rec, peer_rec;
+  self_rec.name = "stall_detector";
+  peer_rec.name = "behavior";
+  peer_rec.conbe = true;
+  const std::string self = conbe::rt::detail::guid_prefix(guid(9, 0));
+  graph.add_local(guid(9, 1), false, "rt/conbe/behavior", "BehaviorState_", Qos::Pipeline, self_rec);
+  graph.participant_discovered(guid(3, 0), peer_rec, t0);
+  graph.endpoint_discovered(false, true, guid(3, 1), "rt/conbe/behavior", "BehaviorState_", true, true);
+  // Not what DDS would match: another type, a best-effort writer for our reliable reader.
+  graph.endpoint_discovered(false, true, guid(3, 2), "rt/conbe/behavior", "Other_", true, true);
+  graph.add_local(guid(9, 2), false, "rt/conbe/emotion", "EmotionState_", Qos::Pipeline, self_rec);
+  graph.endpoint_discovered(false, true, guid(3, 3), "rt/conbe/emotion", "EmotionState_", false, false);
+
+  auto peer = graph.pairing_peers(self, false).at(0);
+  EXPECT_TRUE(peer.paired);
+  ASSERT_TRUE(peer.unmatched_since.has_value());
+  EXPECT_EQ(peer.unmatched, "its writer on rt/conbe/behavior and our reader");
+
+  graph.endpoint_matched(guid(9, 1), guid(3, 1), true);
+  peer = graph.pairing_peers(self, false).at(0);
+  EXPECT_FALSE(peer.unmatched_since.has_value()) << peer.unmatched;
+  // Unmatched again (its writer went from our reader's view, not from discovery): a stall again.
+  graph.endpoint_matched(guid(9, 1), guid(3, 1), false);
+  EXPECT_TRUE(graph.pairing_peers(self, false).at(0).unmatched_since.has_value());
+  // The writer gone from discovery: nothing left to match.
+  graph.endpoint_discovered(true, true, guid(3, 1), "rt/conbe/behavior", "BehaviorState_", true, true);
+  EXPECT_FALSE(graph.pairing_peers(self, false).at(0).unmatched_since.has_value());
+}
+
 TEST(DiscoveryGraphPairing, ASecuredPeerOfAnUnsecuredParticipantIsRefusedNotAStall) {
   DiscoveryGraph graph;
   ParticipantRecord rec;

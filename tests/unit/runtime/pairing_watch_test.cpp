@@ -45,6 +45,20 @@ TEST(PairingWatch, APeerWithEndpointsOrNotYetOverdueIsNoStall) {
   EXPECT_EQ(watch.look(self, {unpaired("cc", false, 100)}, t0 + 5900ms).action, Action::None);
 }
 
+TEST(PairingWatch, APairedPeerWithAnEndpointPairThatNeverMatchedIsAStallCountedFromWhenBothWereThere) {
+  PairingWatch watch(6s);
+  const PairingSelf self = me("aa", true, 200);
+  PairingPeer peer = unpaired("bb", true, 100);
+  peer.paired = true;
+  peer.unmatched_since = t0 + 30s;
+  peer.unmatched = "its writer on rt/conbe/behavior and our reader";
+  EXPECT_EQ(watch.look(self, {peer}, t0 + 35s).action, Action::None);  // 5 s: matching may take that long
+  const auto v = watch.look(self, {peer}, t0 + 36s);
+  EXPECT_EQ(v.action, Action::RestartSelf);  // the later-started side, as for a pair that never paired
+  EXPECT_DOUBLE_EQ(v.waited_s, 6.0);
+  EXPECT_EQ(v.peer.unmatched, "its writer on rt/conbe/behavior and our reader");
+}
+
 TEST(PairingWatch, OfTwoRestartableSidesTheLaterStartedOneGoes) {
   PairingWatch younger(6s), older(6s);
   // Both sides see the same stall at the same time; exactly one of them goes.

@@ -94,6 +94,9 @@ class Bridge {
   void set_parameters(const std::string& node, std::vector<ParameterValue> values);
 
   [[nodiscard]] std::set<uint32_t> subscribed_channels() const;  // channels at least one client wants
+  /// The channel is no longer read (nobody wants it): its latched sample would go stale, so it goes;
+  /// a new reader gets the newest one from DDS (transient local).
+  void stopped_reading(uint32_t channel_id);
   [[nodiscard]] std::optional<Channel> channel(uint32_t id) const;
   [[nodiscard]] std::optional<ClientStats> stats(ClientId client) const;
   [[nodiscard]] size_t clients() const;
