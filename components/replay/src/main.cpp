@@ -407,7 +407,8 @@ int main(int argc, char** argv) {
             "the declared topics of the launch (conbe-launch writes ${run_dir}/graph.json): wait also for every topic "
             "one of its components publishes and another subscribes; empty: graph_topics only")
       .number("settle_s", 1.0, 0.0, 60.0, "s",
-              "after discovery shows the graph, time for the other participants' endpoints to match each other")
+              "after discovery shows the graph, time for the other participants' endpoints to match each other "
+              "(none once the pairing gate saw every endpoint pair on this host matched)")
       .number("wait_timeout_s", 20.0, 0.0, 600.0, "s", "how long to wait for the graph (lockstep fails after it)")
       .number("end_timeout_s", 10.0, 0.0, 600.0, "s", "how long to wait for the last frame to come out")
       .flag("progress", true, "a progress line on stderr when it is a terminal")
@@ -543,6 +544,7 @@ int main(int argc, char** argv) {
         for (const auto& topic : launch_graph_topics(p.resolve_path(f)))
           if (std::find(graph.begin(), graph.end(), topic) == graph.end()) graph.push_back(topic);
     }
+    bool every_pair_matched = false;  // the pairing gate passed (Node::wait_until_paired)
     if (p.get_bool("wait_for_graph")) {
       const auto timeout = std::chrono::milliseconds(static_cast<int64_t>(p.get_double("wait_timeout_s") * 1000));
       if (!graph.empty()) {
@@ -556,12 +558,15 @@ int main(int argc, char** argv) {
       // (Fast DDS left the pair's discovery stalled), would miss every frame: none is played until
       // every pair on this host paired. A stall gets one side restarted meanwhile
       // (components/runtime/src/pairing_watch.hpp, pairing_gate.hpp).
-      if (!node.wait_until_paired(timeout) && node.ok())
+      every_pair_matched = node.wait_until_paired(timeout) && node.pairs_known() && !all;
+      if (!every_pair_matched && node.pairs_known() && node.ok())
         node.log().warn("a pair of components discovery shows has not paired yet; playing anyway");
       if (!node.ok()) return;
     }
     // Discovery shows endpoints before the other participants have matched them to each other (and
     // to our writers): a frame sent in that moment would be lost, and lockstep would wait for it forever.
+    // The pairing gate has seen every endpoint pair on this host matched (each component's heartbeat
+    // says so): nothing to wait for then (it was 1 s of every launch's start, issue 18).
     // A restart continuing the stream: the others have been running and matching each other all
     // along, only our writers are new; they go as soon as they matched every subscriber discovery
     // shows on their topics (at most settle_s). Issue 13: a restarted replay's robot resumed 2.8-3.8 s
@@ -571,7 +576,7 @@ int main(int argc, char** argv) {
       const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(settle);
       while (!writers_matched(node, r->publishers) && Clock::now() < deadline)
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    } else if (!graph.empty() || all) {
+    } else if ((!graph.empty() || all) && !every_pair_matched) {
       std::this_thread::sleep_for(settle);
     }
     node.log().info("playing ", r->dataset_name, " (",

@@ -64,6 +64,7 @@ class NodeImpl {
 
   /// Node::wait_until_paired.
   bool wait_until_paired(std::chrono::milliseconds timeout);
+  [[nodiscard]] bool pairs_known() const { return dds_config_.discovery != Discovery::Server; }
  private:
   std::shared_ptr<WriterImpl> make_dds_writer(const std::string& dds_name, Qos qos, const TypeInfo& type, bool in_graph);
   void publish_graph();

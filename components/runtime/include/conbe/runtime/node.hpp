@@ -217,6 +217,9 @@ class Node {
   /// the timeout is then at least long enough for the watch to heal a stalled pair (twice its
   /// timeout and a restart).
   bool wait_until_paired(std::chrono::milliseconds timeout);
+  /// Whether this participant can tell that its peers paired: not through a discovery server,
+  /// which shows a client only the endpoints that concern it (wait_until_paired is then true at once).
+  [[nodiscard]] bool pairs_known() const;
   /// Every endpoint discovered so far (this participant's own included).
   [[nodiscard]] std::vector<EndpointInfo> endpoints() const;
   /// Every other participant discovered so far, and whether it authenticated.
