@@ -50,7 +50,9 @@ std::vector<br::PublishedTopic> published_topics(const std::vector<rt::EndpointI
 
 rt::Qos reader_qos(const br::Channel& c) {
   if (!c.reliable) return rt::Qos::Sensor;
-  return c.transient_local ? rt::Qos::State : rt::Qos::Pipeline;
+  // StateAll: the latched sample, then every one (keep-last 32): a spin thread busy making a client's
+  // readers must not let a keep-last-1 history drop a frame another client reads.
+  return c.transient_local ? rt::Qos::StateAll : rt::Qos::Pipeline;
 }
 
 /// The dashboard's files: beside the executable, in ../share/conbe/dashboard (build and install trees).

@@ -32,6 +32,9 @@ constexpr std::chrono::milliseconds kSecuredPairingTimeout{20000};
 // and the margin for an announcement to arrive and be processed after it was sent.
 constexpr std::chrono::milliseconds kAnnouncementPeriod{1000};
 constexpr std::chrono::milliseconds kAnnouncementDelivery{500};
+// How long the pairing gate's members must stay the same before it opens: a component the pairing
+// watch restarted is back after the launcher's backoff (0.5 s, then 1 s, 2 s) and its start-up.
+constexpr std::chrono::milliseconds kGateMembersSettle{3000};
 
 std::string hostname() {
   char name[256] = {};
@@ -439,14 +442,7 @@ bool NodeImpl::wait_until_paired(std::chrono::milliseconds timeout) {
       all = all && ((p.paired && !p.unmatched_since) || !p.conbe || p.refused || p.host != self_.host);
     const auto now = std::chrono::steady_clock::now();
     if (all && now >= all_announced && gate_source_) {
-      // Before spin() the heartbeats wait in their reader: taken here.
-      {
-        std::lock_guard lock(callback_mutex_);
-        callback_owner_ = std::this_thread::get_id();
-        drain(*gate_source_);
-        callback_owner_ = std::thread::id();
-      }
-      const auto waits_for = gate_waits_for();
+      const auto waits_for = unpaired_pair();
       all = !waits_for;
       // Said once it lasts longer than a healthy start-up, then every 5 s: which pair holds the frames.
       if (waits_for && now >= all_announced + std::chrono::seconds(3) && now >= gate_reported_at_ + std::chrono::seconds(5)) {
@@ -486,6 +482,17 @@ void NodeImpl::on_pairing_report(const diagnostic_msgs::msg::DiagnosticArray& ar
   }
 }
 
+std::optional<std::string> NodeImpl::unpaired_pair() {
+  if (!gate_source_) return std::nullopt;
+  if (!spinning_.load()) {  // before spin() the heartbeats wait in their reader: taken here
+    std::lock_guard lock(callback_mutex_);
+    callback_owner_ = std::this_thread::get_id();
+    drain(*gate_source_);
+    callback_owner_ = std::thread::id();
+  }
+  return gate_waits_for();
+}
+
 std::optional<std::string> NodeImpl::gate_waits_for() {
   std::vector<GateMember> members{{name_, self_.pid, false, std::nullopt}};
   std::lock_guard lock(gate_mutex_);
@@ -498,7 +505,21 @@ std::optional<std::string> NodeImpl::gate_waits_for() {
     if (const auto r = pairing_reports_.find(p.pid); r != pairing_reports_.end()) m.paired_pids = r->second;
     members.push_back(std::move(m));
   }
-  return unpaired_pair(members);
+  // A component that left to be restarted (or any other) is missing for a moment: the gate stays
+  // shut until the members have not changed for a while, so it never opens in that gap.
+  std::set<long> pids;
+  for (const auto& m : members) pids.insert(m.pid);
+  const auto now = std::chrono::steady_clock::now();
+  if (pids != gate_members_) {
+    gate_members_ = pids;
+    gate_members_changed_at_ = now;
+  }
+  if (const auto waits = detail::unpaired_pair(members)) return waits;
+  if (now - gate_members_changed_at_ < kGateMembersSettle)
+    return "the components on this host changed " +
+           std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(now - gate_members_changed_at_).count()) +
+           " ms ago (one restarting may not be back yet)";
+  return std::nullopt;
 }
 
 void NodeImpl::check_pairing() {

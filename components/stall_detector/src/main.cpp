@@ -12,6 +12,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 
 namespace {
 
@@ -23,6 +24,7 @@ struct Detector {
   conbe::stall::FrameProgress progress;
   Clock::time_point start = Clock::now();
   bool stalled = false;
+  std::optional<double> holding_since_s;  // a stall held while a pair of components is not paired
   [[nodiscard]] double now_s() const { return std::chrono::duration<double>(Clock::now() - start).count(); }
 };
 
@@ -42,6 +44,14 @@ conbe::rt::Interface declared_topics() {
           conbe::rt::subscribes_any("{live_topics}", "topics that must keep publishing")};
 }
 
+conbe::rt::NodeOptions stall_detector_options() {
+  auto options = conbe::rt::with_interface(conbe::rt::NodeOptions::described(
+      "Fails the run when frames stop reaching the end of the chain, naming the last stage each frame reached"),
+      declared_topics());
+  options.gates_pairing = true;  // Node::unpaired_pair: a stall at an unpaired pair is held while it heals
+  return options;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -58,7 +68,10 @@ int main(int argc, char** argv) {
              "topics that must publish something (resends count) within stall_after_s while frames enter; "
              "eyes/image is allowed too")
       .number("stall_after_s", 10.0, 0.1, 3600.0, "s", "how long frames may not get through before the run fails")
-      .number("report_period_s", 0.0, 0.0, 3600.0, "s", "a progress line (topic=count:seq:stamp_ns) this often; 0: none");
+      .number("report_period_s", 0.0, 0.0, 3600.0, "s", "a progress line (topic=count:seq:stamp_ns) this often; 0: none")
+      .number("pairing_hold_s", 50.0, 0.0, 3600.0, "s",
+              "a stall while a pair of components on this host has not paired (the pairing watch restarts one side "
+              "of it: twice its 20 s secured timeout and a restart) fails the run only after this much longer");
   return rt::run_component("stall_detector", params, argc, argv, [](rt::Node& node) {
     const auto& p = node.params();
     conbe::stall::FrameProgressConfig c;
@@ -104,9 +117,26 @@ int main(int argc, char** argv) {
                               "behavior, joint_targets/*, eyes/image)");
       it->second(topic);
     }
-    node.every(std::chrono::milliseconds(200), [d, &node] {
+    const double pairing_hold_s = p.get_double("pairing_hold_s");
+    node.every(std::chrono::milliseconds(200), [d, &node, pairing_hold_s] {
       if (d->stalled) return;
-      if (const auto stall = d->progress.check(d->now_s())) {
+      const auto stall = d->progress.check(d->now_s());
+      if (!stall) {
+        d->holding_since_s.reset();
+        return;
+      }
+      // Frames stopped at a pair that Fast DDS left unpaired: the pairing watch is healing it
+      // (pairing_watch.hpp), which takes longer than stall_after_s; the verdict waits for it.
+      if (const auto unpaired = node.unpaired_pair();
+          unpaired && (!d->holding_since_s || d->now_s() - *d->holding_since_s < pairing_hold_s)) {
+        if (!d->holding_since_s) {
+          d->holding_since_s = d->now_s();
+          node.log().warn(*stall, "; held while ", *unpaired, " (the pairing watch restarts one side; at most ",
+                          pairing_hold_s, " s more)");
+        }
+        return;
+      }
+      {
         d->stalled = true;
         node.log().error(*stall);
         node.set_status(rt::Health::Error, "stalled");
@@ -118,7 +148,5 @@ int main(int argc, char** argv) {
                  [d, &node] { node.log().info(d->progress.progress_line()); });
     node.on_stop([d, &node] { node.log().info(d->progress.progress_line()); });
     node.set_status(rt::Health::Ok, "watching");
-  }, conbe::rt::with_interface(conbe::rt::NodeOptions::described(
-         "Fails the run when frames stop reaching the end of the chain, naming the last stage each frame reached"),
-     declared_topics()));
+  }, stall_detector_options());
 }

@@ -220,6 +220,11 @@ class Node {
   /// Whether this participant can tell that its peers paired: not through a discovery server,
   /// which shows a client only the endpoints that concern it (wait_until_paired is then true at once).
   [[nodiscard]] bool pairs_known() const;
+  /// With NodeOptions::gates_pairing: a pair of components on this host that has not paired now
+  /// ("motivation (pid 412) has not paired with dopamine (pid 405)"), or a change of the components
+  /// moments ago (one may be restarting); nullopt when every pair paired (or without the option).
+  /// The stall detector holds its verdict while one is being healed.
+  [[nodiscard]] std::optional<std::string> unpaired_pair();
   /// Every endpoint discovered so far (this participant's own included).
   [[nodiscard]] std::vector<EndpointInfo> endpoints() const;
   /// Every other participant discovered so far, and whether it authenticated.
