@@ -511,8 +511,9 @@ std::optional<std::string> NodeImpl::gate_waits_for() {
   for (const auto& m : members) pids.insert(m.pid);
   const auto now = std::chrono::steady_clock::now();
   if (pids != gate_members_) {
+    // The first look finds the members that were there before this participant: no change.
+    gate_members_changed_at_ = gate_members_.empty() ? std::chrono::steady_clock::time_point{} : now;
     gate_members_ = pids;
-    gate_members_changed_at_ = now;
   }
   if (const auto waits = detail::unpaired_pair(members)) return waits;
   if (now - gate_members_changed_at_ < kGateMembersSettle)

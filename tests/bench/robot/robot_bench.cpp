@@ -258,7 +258,7 @@ int main(int argc, char** argv) {
               static_cast<double>(rss_kb) / 1024.0, static_cast<double>(pss_kb) / 1024.0);
   std::printf("  launch -> first frame-derived goal on the bus: %.2f s\n",
               lat.first_write_ns ? static_cast<double>(lat.first_write_ns - launch_ns) * 1e-9 : -1.0);
-  std::printf("lockstep (window 8, terminal topic behavior), launch exit %d:\n", lock_code.value_or(-1));
+  std::printf("lockstep (window 8, terminal topic motion/applied, as sim.yaml sets them), launch exit %d:\n", lock_code.value_or(-1));
   // The dataset runs at 30 fps per camera: frames / 2 / 30 seconds of robot time.
   const double dataset_s = static_cast<double>(frames) / 2.0 / 30.0;
   std::printf("  %ld frames (both cameras, %.1f s of dataset) through the chain in %.2f s: %.0f frames/s, %.1fx real time"
