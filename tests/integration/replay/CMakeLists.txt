@@ -4,5 +4,5 @@ if(TARGET conbe-replay)
     LIBS conbe_mcap conbe_runtime conbe_test_support
     LABELS integration)
   target_include_directories(replay_recording_integration_test PRIVATE ${CMAKE_SOURCE_DIR}/tests/integration/motion)
-  add_dependencies(replay_recording_integration_test conbe-replay conbe-test-mute-participant)
+  add_dependencies(replay_recording_integration_test conbe-replay conbe-test-mute-participant conbe-stall-detector)
 endif()

@@ -14,8 +14,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <fstream>
 #include <numeric>
+#include <thread>
 
 using namespace std::chrono_literals;
 using conbe::testing::bin;
@@ -136,6 +138,41 @@ TEST_F(RecordingReplay, PlaysNoFrameWhileAnotherPairOnTheHostHasNotPaired) {
   ASSERT_EQ(replay.wait(60s), 0) << replay.output();
   EXPECT_EQ(replay.output().find("playing anyway"), std::string::npos) << replay.output();
   EXPECT_TRUE(t.wait(5s, [&] { return hand.size() == kFrames; })) << hand.size();
+}
+
+// The stall detector reads the same heartbeats (pairing_gate.hpp): frames that stop while a pair of
+// components on its host has not paired are held, since the pairing watch heals that pair after
+// longer than stall_after_s; once no pair is left unpaired, the stall fails the run as before.
+TEST_F(RecordingReplay, TheStallDetectorHoldsAStallWhileAPairOnTheHostHasNotPaired) {
+  Process aloof({bin("conbe-test-mute-participant"), "--reports-no-pairs"});
+  ASSERT_TRUE(aloof.wait_for_output("aloof participant up", 20s)) << aloof.output();
+  conbe::testing::TestNode t("stall_hold_camera");
+  auto hand = t.node().publisher<Features>("features/hand", conbe::rt::Qos::Pipeline);
+  t.start();
+  Process detector({bin("conbe-stall-detector"), "stall_after_s:=1", "live_topics:=[]"});
+  // Hand frames enter at 30 fps; none ever reaches behavior.
+  std::atomic<bool> done{false};
+  std::thread camera([&] {
+    for (uint32_t k = 0; !done; ++k) {
+      Features f;
+      f.camera("hand");
+      f.frame().header().frame_id("hand_camera");
+      f.frame().header().stamp().sec(100 + static_cast<int32_t>(k / 30));
+      f.frame().header().stamp().nanosec((k % 30) * 33'333'333u);
+      f.frame().seq(k);
+      hand.publish(f);
+      std::this_thread::sleep_for(33ms);
+    }
+  });
+  EXPECT_TRUE(detector.wait_for_output("held while aloof (pid " + std::to_string(aloof.pid()) + ") has not paired with", 60s))
+      << detector.output();
+  std::this_thread::sleep_for(2s);
+  EXPECT_TRUE(detector.running()) << detector.output();
+  EXPECT_EQ(aloof.stop(), 0) << aloof.output();
+  EXPECT_EQ(detector.wait(60s), 1) << detector.output();
+  EXPECT_NE(detector.output().find("stall: no new hand_camera frame reached behavior"), std::string::npos) << detector.output();
+  done = true;
+  camera.join();
 }
 
 TEST_F(RecordingReplay, StepPlaysOneHandFramePerLineThenEndsWithStdin) {
