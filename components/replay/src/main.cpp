@@ -558,9 +558,9 @@ int main(int argc, char** argv) {
       // (Fast DDS left the pair's discovery stalled), would miss every frame: none is played until
       // every pair on this host paired. A stall gets one side restarted meanwhile
       // (components/runtime/src/pairing_watch.hpp, pairing_gate.hpp).
-      every_pair_matched = node.wait_until_paired(timeout) && node.pairs_known() && !all;
-      if (!every_pair_matched && node.pairs_known() && node.ok())
-        node.log().warn("a pair of components discovery shows has not paired yet; playing anyway");
+      const bool paired = node.wait_until_paired(timeout);
+      if (!paired && node.ok()) node.log().warn("a pair of components discovery shows has not paired yet; playing anyway");
+      every_pair_matched = paired && node.gates_every_pair();
       if (!node.ok()) return;
     }
     // Discovery shows endpoints before the other participants have matched them to each other (and

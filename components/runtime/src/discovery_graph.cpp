@@ -157,8 +157,9 @@ std::vector<PairingPeer> DiscoveryGraph::pairing_peers(const std::string& self_p
 
 bool DiscoveryGraph::has_writer(const std::string& prefix, const std::string& topic) const {
   std::lock_guard lock(mutex_);
-  for (const auto& [guid, e] : endpoints_)
-    if (e.is_publisher && e.topic == topic && guid.compare(0, guid.find('|'), prefix) == 0) return true;
+  // Keyed by GUID, whose text starts with its participant's prefix: its endpoints are one range.
+  for (auto e = endpoints_.lower_bound(prefix); e != endpoints_.end() && starts_with(e->first, prefix); ++e)
+    if (e->second.is_publisher && e->second.topic == topic) return true;
   return false;
 }
 

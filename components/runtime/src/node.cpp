@@ -97,7 +97,7 @@ bool Node::wait_for_topics(const std::vector<std::string>& topics, std::chrono::
 }
 
 bool Node::wait_until_paired(std::chrono::milliseconds timeout) { return impl_->wait_until_paired(timeout); }
-bool Node::pairs_known() const { return impl_->pairs_known(); }
+bool Node::gates_every_pair() const { return impl_->gates_every_pair(); }
 std::optional<std::string> Node::unpaired_pair() { return impl_->unpaired_pair(); }
 
 std::vector<EndpointInfo> Node::endpoints() const { return impl_->graph_.endpoints(); }

@@ -32,9 +32,6 @@ constexpr std::chrono::milliseconds kSecuredPairingTimeout{20000};
 // and the margin for an announcement to arrive and be processed after it was sent.
 constexpr std::chrono::milliseconds kAnnouncementPeriod{1000};
 constexpr std::chrono::milliseconds kAnnouncementDelivery{500};
-// How long the pairing gate's members must stay the same before it opens: a component the pairing
-// watch restarted is back after the launcher's backoff (0.5 s, then 1 s, 2 s) and its start-up.
-constexpr std::chrono::milliseconds kGateMembersSettle{3000};
 
 std::string hostname() {
   char name[256] = {};
@@ -505,22 +502,7 @@ std::optional<std::string> NodeImpl::gate_waits_for() {
     if (const auto r = pairing_reports_.find(p.pid); r != pairing_reports_.end()) m.paired_pids = r->second;
     members.push_back(std::move(m));
   }
-  // A component that left to be restarted (or any other) is missing for a moment: the gate stays
-  // shut until the members have not changed for a while, so it never opens in that gap.
-  std::set<long> pids;
-  for (const auto& m : members) pids.insert(m.pid);
-  const auto now = std::chrono::steady_clock::now();
-  if (pids != gate_members_) {
-    // The first look finds the members that were there before this participant: no change.
-    gate_members_changed_at_ = gate_members_.empty() ? std::chrono::steady_clock::time_point{} : now;
-    gate_members_ = pids;
-  }
-  if (const auto waits = detail::unpaired_pair(members)) return waits;
-  if (now - gate_members_changed_at_ < kGateMembersSettle)
-    return "the components on this host changed " +
-           std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(now - gate_members_changed_at_).count()) +
-           " ms ago (one restarting may not be back yet)";
-  return std::nullopt;
+  return gate_.waits_for(members, std::chrono::steady_clock::now());
 }
 
 void NodeImpl::check_pairing() {

@@ -64,7 +64,7 @@ class NodeImpl {
 
   /// Node::wait_until_paired.
   bool wait_until_paired(std::chrono::milliseconds timeout);
-  [[nodiscard]] bool pairs_known() const { return dds_config_.discovery != Discovery::Server; }
+  [[nodiscard]] bool gates_every_pair() const { return gate_source_.has_value(); }
   /// What the pairing gate waits for now (NodeOptions::gates_pairing), or nullopt.
   [[nodiscard]] std::optional<std::string> unpaired_pair();
  private:
@@ -106,11 +106,10 @@ class NodeImpl {
   std::mutex gate_mutex_;
   std::map<long, std::set<long>> pairing_reports_;
   std::optional<size_t> gate_source_;  // the heartbeat reader's executor source
-  std::set<long> gate_members_;        // the gate's members when it last looked, and since when
-  std::chrono::steady_clock::time_point gate_members_changed_at_{};
+  PairingGate gate_;                   // under gate_mutex_
   std::chrono::steady_clock::time_point gate_reported_at_{};  // when the gate last said what it waits for
-  std::mutex pairing_mutex_;
-  std::chrono::steady_clock::time_point created_at_;  // when the participant came up  // check_pairing runs on the spin thread, or in wait_until_paired before spin()
+  std::mutex pairing_mutex_;  // check_pairing runs on the spin thread, or in wait_until_paired before spin()
+  std::chrono::steady_clock::time_point created_at_;  // when the participant came up
   bool secured_ = false;  // DDS Security on for this participant
   std::optional<ComponentInterface> declared_;  // the declared topics resolved for the parameters (interface.hpp)
 

@@ -16,6 +16,20 @@ std::optional<std::string> unpaired_pair(const std::vector<GateMember>& members)
   return std::nullopt;
 }
 
+std::optional<std::string> PairingGate::waits_for(const std::vector<GateMember>& members,
+                                                  std::chrono::steady_clock::time_point now) {
+  std::set<long> pids;
+  for (const auto& m : members) pids.insert(m.pid);
+  if (pids_ && pids != *pids_) changed_at_ = now;
+  pids_ = std::move(pids);
+  if (auto waits = unpaired_pair(members)) return waits;
+  if (now - changed_at_ < settle_)
+    return "the components on this host changed " +
+           std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(now - changed_at_).count()) +
+           " ms ago (one restarting may not be back yet)";
+  return std::nullopt;
+}
+
 std::string format_pids(const std::set<long>& pids) {
   std::string out;
   for (const long pid : pids) out += (out.empty() ? "" : ",") + std::to_string(pid);

@@ -10,6 +10,7 @@
 // that it has paired with every other one: a stalled pair anywhere is then healed before any frame
 // is played, and the run's outputs are those of a run without a stall.
 
+#include <chrono>
 #include <optional>
 #include <set>
 #include <string>
@@ -35,6 +36,23 @@ struct GateMember {
 /// What the gate still waits for ("dopamine has not paired with motivation"), or nullopt when every
 /// member that reports has paired with every other member. `members` holds the gating component too.
 [[nodiscard]] std::optional<std::string> unpaired_pair(const std::vector<GateMember>& members);
+
+/// The gate of one gating component: unpaired_pair, and until its members have stayed the same for
+/// `settle`. A component the pairing watch restarted is missing for a moment (the launcher's backoff,
+/// 0.5 s then 1 s, 2 s, and its start-up), and the gate must not open in that gap. The members it
+/// first sees were there before the gating component: they count as settled.
+class PairingGate {
+ public:
+  explicit PairingGate(std::chrono::milliseconds settle = std::chrono::milliseconds(3000)) : settle_(settle) {}
+  /// What the gate waits for now, or nullopt when it is open.
+  [[nodiscard]] std::optional<std::string> waits_for(const std::vector<GateMember>& members,
+                                                     std::chrono::steady_clock::time_point now);
+
+ private:
+  std::chrono::milliseconds settle_;
+  std::optional<std::set<long>> pids_;  // the members' pids at the last look
+  std::chrono::steady_clock::time_point changed_at_{};
+};
 
 /// "412,415,433" for {412, 415, 433}, and back (a malformed list: nullopt).
 [[nodiscard]] std::string format_pids(const std::set<long>& pids);

@@ -136,12 +136,10 @@ int main(int argc, char** argv) {
         }
         return;
       }
-      {
-        d->stalled = true;
-        node.log().error(*stall);
-        node.set_status(rt::Health::Error, "stalled");
-        node.shutdown(1);
-      }
+      d->stalled = true;
+      node.log().error(*stall);
+      node.set_status(rt::Health::Error, "stalled");
+      node.shutdown(1);
     });
     if (const double period = p.get_double("report_period_s"); period > 0)
       node.every(std::chrono::nanoseconds(static_cast<int64_t>(period * 1e9)),

@@ -217,9 +217,10 @@ class Node {
   /// the timeout is then at least long enough for the watch to heal a stalled pair (twice its
   /// timeout and a restart).
   bool wait_until_paired(std::chrono::milliseconds timeout);
-  /// Whether this participant can tell that its peers paired: not through a discovery server,
-  /// which shows a client only the endpoints that concern it (wait_until_paired is then true at once).
-  [[nodiscard]] bool pairs_known() const;
+  /// Whether wait_until_paired covers every pair of components on this host, not only this one's:
+  /// NodeOptions::gates_pairing, and not through a discovery server (which shows a client only the
+  /// endpoints that concern it; wait_until_paired is then true at once).
+  [[nodiscard]] bool gates_every_pair() const;
   /// With NodeOptions::gates_pairing: a pair of components on this host that has not paired now
   /// ("motivation (pid 412) has not paired with dopamine (pid 405)"), or a change of the components
   /// moments ago (one may be restarting); nullopt when every pair paired (or without the option).
