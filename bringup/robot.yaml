@@ -4,12 +4,13 @@
 # of the thesis's DX-117/RX-64 on Protocol 1.0 (config/hw_dynamixel.yaml).
 #   ... secure:=true: DDS Security, each component in its enclave (docs/security.md; the robot's
 #   keystore from $ROS_SECURITY_KEYSTORE, else one made for the run)
-# The hardware starts first (after the recorder, with record:=true) and stops last but it, so the arm
-# is left safe (torque off, or parked). Every component restarts on failure (hw_dynamixel up to 3
-# times, the others 5; backoff 0.5 s, doubled, the cameras 1 s) but the stall detector, whose failure
-# stops the robot; see docs/architecture.md for what each restart means.
+# All start together but the cameras, which start once every other component is set up; the
+# hardware stops last but the recorder, so the arm is left safe (torque off, or parked). Every
+# component restarts on failure (hw_dynamixel up to 3 times, the others 5; backoff 0.5 s, doubled,
+# the cameras 1 s) but the stall detector, whose failure stops the robot; see docs/architecture.md for what each restart means.
 description: camera (head, hand) -> dopamine -> motivation -> cognition -> emotion -> behavior -> motion -> hw_dynamixel; eyes on the LCDs
 ready: notify
+start: parallel
 stop_timeout_s: 8
 arguments:
   record: false                  # record:=true starts conbe-record first (docs/recording.md)
@@ -64,7 +65,7 @@ components:
   - name: stall_detector
     executable: conbe-stall-detector
     restart: never
-    # Before the cameras, so it sees the first frames. When frames keep entering but none reaches
+    # Set up before the cameras start, so it sees the first frames. When frames keep entering but none reaches
     # behavior for stall_after_s, or motion publishes nothing for that long, it logs one line naming
     # the last stage each frame reached and exits 1: the launch stops the robot in order (the
     # hardware last: torque off, or hold, as hw_dynamixel.yaml says) instead of acting on a stuck
@@ -74,12 +75,14 @@ components:
     executable: conbe-camera
     params: config/camera.yaml
     overrides: ["camera:=head", "device:=0"]
+    after: all                   # no frame before its consumers are set up
     restart: on-failure
     backoff_s: 1.0
   - name: camera_hand
     executable: conbe-camera
     params: config/camera.yaml
     overrides: ["camera:=hand", "device:=1"]
+    after: all
     restart: on-failure
     backoff_s: 1.0
   - name: bridge

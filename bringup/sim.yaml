@@ -4,14 +4,16 @@
 # issue 16) in place of the thesis's DX-117/RX-64 on Protocol 1.0.
 #   ... secure:=true: DDS Security, each component in its enclave (docs/security.md; the robot's
 #   keystore from $ROS_SECURITY_KEYSTORE, else one made for the run)
-# Started in this order, each once the previous one is set up, so that no frame is published before
-# its consumers exist; stopped in reverse order (replay first, the hardware and its bus last).
+# Started together (hw_dynamixel once the simulator's pty is there), replay once all the others
+# are set up, so that no frame is published before its consumers exist; stopped in reverse order
+# (replay first, the hardware and its bus last).
 # Every component restarts on failure (up to 5 times): a crash of one does not stop the robot (a
 # restarted replay continues the stream's time from ${run_dir}/replay_position.yaml). A
 # SIGKILLed hw_dynamixel leaves the servos' torque on until it is back (nothing in software can do
 # otherwise); see docs/architecture.md for what each restart means.
 description: replay (both cameras) -> dopamine -> motivation -> cognition -> emotion -> behavior -> motion -> hw_dynamixel on conbe-dxl-sim; eyes headless; conbe-bridge on port 8765
 ready: notify
+start: parallel
 stop_timeout_s: 8
 arguments:
   record: false                  # record:=true starts conbe-record first (docs/recording.md)
@@ -21,7 +23,7 @@ arguments:
 components:
   # Every topic to MCAP (conbe_YYYYmmdd_HHMMSS.mcap in the working folder; record.output:=FILE,
   # record.topics:='[features/*, emotion]', record.compression:=lz4). First, so it hears every topic
-  # from the first frame, and stopped last.
+  # from the first frame (replay starts after it), and stopped last.
   - name: record
     executable: conbe-record
     args: [--enclave, monitor]   # secure:=true: read-only (bringup/security/enclaves.yaml)
@@ -41,6 +43,7 @@ components:
     restart: on-failure          # a crashed or SIGKILLed component comes back (backoff 0.5 s, doubled)
     params: config/hw_dynamixel${servos}.yaml
     overrides: ["port:=${run_dir}/dxl"]
+    after: [dxl_sim]             # its serial device
   - name: eyes
     executable: conbe-eyes
     restart: on-failure          # a crashed or SIGKILLed component comes back (backoff 0.5 s, doubled)
@@ -88,6 +91,7 @@ components:
     executable: conbe-replay
     restart: on-failure          # continues the stream's time from its state file (no stamp goes back)
     params: config/replay.yaml
+    after: all                     # once every other component is set up
     # Wait until the whole chain is connected before the first frame (graph_file: every topic one
     # component of this file publishes and another subscribes, from their declared topics, which
     # conbe-launch writes to ${run_dir}/graph.json); keep the stream position.

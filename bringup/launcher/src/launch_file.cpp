@@ -78,11 +78,31 @@ Argument parse_argument(const rt::ConfigNode& node) {
   return a;
 }
 
+/// A component's `after:`: `all` (every component above it) or a list of components above it.
+std::vector<std::string> start_after(const rt::ConfigNode& node, const std::vector<ComponentSpec>& above,
+                                     const std::string& name) {
+  std::vector<std::string> names;
+  if (!node.is_sequence()) {
+    if (node.as<std::string>() != "all")
+      node.fail("expected all or a list of components above '" + name + "', got '" + node.as<std::string>() + "'");
+    for (const auto& c : above) names.push_back(c.name);
+    return names;
+  }
+  for (const auto& element : node.elements()) {
+    const std::string other = element.as<std::string>();
+    const bool is_above = std::any_of(above.begin(), above.end(), [&](const ComponentSpec& c) { return c.name == other; });
+    if (!is_above)
+      element.fail("'" + other + "' is no component above '" + name + "' (a component starts after components listed before it)");
+    names.push_back(other);
+  }
+  return names;
+}
+
 /// The whole file, with `values` (argument -> value, each one of its choices) in place of the
 /// arguments' defaults.
 LaunchFile parse(const std::string& path, const std::string& run_dir, const std::map<std::string, std::string>& values) {
   const rt::ConfigNode root = rt::ConfigNode::load_file(path);
-  root.expect_only({"stop_timeout_s", "components", "description", "ready", "arguments", "external_topics"});
+  root.expect_only({"stop_timeout_s", "components", "description", "ready", "arguments", "external_topics", "start"});
   const std::string config_dir = std::filesystem::absolute(path).parent_path().lexically_normal().string();
   std::map<std::string, std::string> vars = {{"run_dir", run_dir}, {"config_dir", config_dir}};
 
@@ -98,6 +118,12 @@ LaunchFile parse(const std::string& path, const std::string& run_dir, const std:
     return mode;
   };
   const std::string default_ready = root.has("ready") ? ready_mode(root) : "started";
+  bool in_order = true;
+  if (root.has("start")) {
+    const std::string start = root.get<std::string>("start");
+    if (start != "in-order" && start != "parallel") root.child("start").fail("expected in-order or parallel, got '" + start + "'");
+    in_order = start == "in-order";
+  }
   if (root.has("arguments"))
     for (const auto& key : root.child("arguments").keys()) {
       const rt::ConfigNode node = root.child("arguments").child(key);
@@ -110,7 +136,7 @@ LaunchFile parse(const std::string& path, const std::string& run_dir, const std:
   std::set<std::string> names;
   for (const auto& c : root.child("components").elements()) {
     c.expect_only({"name", "executable", "params", "args", "overrides", "restart", "max_restarts", "backoff_s",
-                   "wait_for_file", "ready_timeout_s", "on_exit", "env", "ready", "if", "interface"});
+                   "wait_for_file", "ready_timeout_s", "on_exit", "env", "ready", "if", "interface", "after"});
     ComponentSpec spec;
     spec.name = c.get<std::string>("name");
     if (!names.insert(spec.name).second) c.child("name").fail("component name '" + spec.name + "' used twice");
@@ -138,6 +164,8 @@ LaunchFile parse(const std::string& path, const std::string& run_dir, const std:
     if ((c.has("ready") ? ready_mode(c) : default_ready) == "notify") spec.wait_for_file = spec.ready_file;
     if (c.has("wait_for_file")) spec.wait_for_file = substitute(c.child("wait_for_file"), vars);
     if (c.has("ready_timeout_s")) spec.ready_timeout_s = c.get_in("ready_timeout_s", 0.1, 600);
+    spec.after_previous = in_order && !c.has("after");
+    if (c.has("after")) spec.after = start_after(c.child("after"), launch.components, spec.name);
     if (c.has("on_exit")) {
       const std::string e = c.get<std::string>("on_exit");
       if (e == "continue") spec.on_exit = OnExit::Continue;

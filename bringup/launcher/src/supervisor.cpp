@@ -9,6 +9,7 @@
 #include <sys/signalfd.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <filesystem>
@@ -32,6 +33,7 @@ struct Child {
   int restarts = 0;
   Clock::time_point restart_at{};
   Clock::time_point started_at{};
+  std::vector<std::size_t> after;  // the components (indices) that must be ready before its first start
 };
 
 class Run {
@@ -43,6 +45,17 @@ class Run {
       c.spec = spec;
       c.path = find_executable(spec.executable, bin_dir);
       children_.push_back(std::move(c));
+    }
+    for (std::size_t i = 0; i < children_.size(); ++i) {
+      Child& c = children_[i];
+      if (c.spec.after_previous) {
+        if (i > 0) c.after.push_back(i - 1);
+        continue;
+      }
+      // A component named there but left out by its `if:` is not in children_: nothing to wait for.
+      for (std::size_t j = 0; j < i; ++j)
+        if (std::find(c.spec.after.begin(), c.spec.after.end(), children_[j].spec.name) != c.spec.after.end())
+          c.after.push_back(j);
     }
   }
 
@@ -103,6 +116,13 @@ class Run {
     // restartable one leaves to come back as a new participant (components/runtime/src/pairing_watch.hpp).
     const bool restartable = c.spec.restart != RestartPolicy::Never && c.restarts < c.spec.max_restarts;
     options.env["CONBE_RESTARTABLE"] = restartable ? "1" : "0";
+    // The conbe components running already: a component that waits for its peers before its first
+    // frame (replay) need not wait out discovery's announcement period once it knows them all.
+    std::string peers;
+    for (const auto& other : children_)
+      if (&other != &c && other.live && other.spec.declares_interface)
+        peers += (peers.empty() ? "" : ",") + std::to_string(other.process->pid());
+    options.env["CONBE_LAUNCH_PEERS"] = peers;
     for (const auto& [k, v] : c.spec.env) options.env[k] = v;
     std::error_code ignored;
     std::filesystem::remove(c.spec.ready_file, ignored);
@@ -210,21 +230,32 @@ class Run {
     begin_shutdown(1);
   }
 
+  /// Ready: set up (its wait_for_file exists, if it has one), or finished cleanly.
+  bool is_ready(const Child& c) const {
+    if (c.state == State::Done) return true;
+    return c.state == State::Running && (c.spec.wait_for_file.empty() || std::filesystem::exists(c.spec.wait_for_file));
+  }
+
+  /// Starts, in file order, every component not started yet whose `after:` components are ready;
+  /// fails the launch when one of those is not ready within its ready_timeout_s.
   void advance_start() {
-    while (next_ < children_.size()) {
-      Child& prev = children_[next_ == 0 ? 0 : next_ - 1];
-      if (next_ > 0 && !prev.spec.wait_for_file.empty() && !std::filesystem::exists(prev.spec.wait_for_file)) {
-        const double waited_s = std::chrono::duration<double>(Clock::now() - prev.started_at).count();
-        if (prev.state == State::Running && waited_s > prev.spec.ready_timeout_s) {
-          log_.error("component '", prev.spec.name, "' was not ready (", prev.spec.wait_for_file, ") within ",
-                     prev.spec.ready_timeout_s, " s: launch failed");
-          prev.state = State::Failed;
+    for (auto& c : children_) {
+      if (c.state != State::NotStarted) continue;
+      bool ready = true;
+      for (const std::size_t i : c.after) {
+        Child& before = children_[i];
+        if (is_ready(before)) continue;
+        ready = false;
+        const double waited_s = std::chrono::duration<double>(Clock::now() - before.started_at).count();
+        if (before.state == State::Running && waited_s > before.spec.ready_timeout_s) {
+          log_.error("component '", before.spec.name, "' was not ready (", before.spec.wait_for_file, ") within ",
+                     before.spec.ready_timeout_s, " s: launch failed");
+          before.state = State::Failed;
           begin_shutdown(1);
+          return;
         }
-        return;
       }
-      spawn(children_[next_++]);
-      if (!children_[next_ - 1].spec.wait_for_file.empty()) return;
+      if (ready) spawn(c);
     }
   }
 
@@ -234,9 +265,8 @@ class Run {
   }
 
   bool all_ended() const {
-    if (next_ < children_.size()) return false;
     for (const auto& c : children_)
-      if (c.state == State::Running || c.state == State::WaitingRestart) return false;
+      if (c.state == State::NotStarted || c.state == State::Running || c.state == State::WaitingRestart) return false;
     return true;
   }
 
@@ -278,7 +308,6 @@ class Run {
   std::string run_dir_;
   const rt::Logger& log_;
   std::vector<Child> children_;
-  size_t next_ = 0;
   bool shutting_down_ = false;
   size_t stop_index_ = 0;
   std::optional<Clock::time_point> stop_sent_;

@@ -12,6 +12,7 @@
 
 #include <fastdds/rtps/common/Guid.h>
 
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <functional>
@@ -84,16 +85,27 @@ class DiscoveryGraph {
                 const std::function<bool()>& stopped);
   /// The writer `guid` and its participant's name ("" while discovery has not named it).
   [[nodiscard]] SampleOrigin origin_of(const GUID& guid) const;
+  /// Counts every change of the graph: a reader of it that saw this number sees nothing new.
+  [[nodiscard]] uint64_t generation() const { return generation_.load(); }
+  /// Called (under the graph's lock, on a DDS thread: it must only flag work) after every change.
+  /// Set once, before any participant exists.
+  void set_on_change(std::function<void()> on_change) { on_change_ = std::move(on_change); }
 
  private:
   void forget_nodes(const std::string& prefix);
   /// The oldest endpoint pair of this participant and `peer_prefix` that should match and has not
   /// (into peer.unmatched_since / unmatched). Under mutex_.
   void unmatched_endpoints(const std::string& self_prefix, const std::string& peer_prefix, PairingPeer& peer) const;
-  void changed() { cv_.notify_all(); }
+  void changed() {
+    ++generation_;
+    cv_.notify_all();
+    if (on_change_) on_change_();
+  }
 
   mutable std::mutex mutex_;
   std::condition_variable cv_;
+  std::atomic<uint64_t> generation_{0};
+  std::function<void()> on_change_;
   std::map<std::string, ParticipantRecord> participants_;  // by GUID prefix
   std::map<std::string, bool> authenticated_;              // by GUID prefix: the handshake's outcome
   std::map<std::string, std::chrono::steady_clock::time_point> first_seen_;  // by GUID prefix

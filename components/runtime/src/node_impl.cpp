@@ -55,6 +55,8 @@ NodeImpl::NodeImpl(std::string name, Parameters params, int argc, char** argv, c
   // Set by conbe-launch for a component it restarts on failure (pairing_watch.hpp).
   if (const char* restartable = std::getenv("CONBE_RESTARTABLE")) self_.restartable = std::string(restartable) == "1";
   self_.started_ns = wall_clock_ns();
+  if (const char* peers = std::getenv("CONBE_LAUNCH_PEERS"))
+    if (auto pids = parse_pids(peers)) launch_peers_ = std::move(*pids);
   try {
     pairing_ = std::make_unique<PairingWatch>(
         pairing_timeout_from_environment(secured_ ? kSecuredPairingTimeout : kPairingTimeout));
@@ -78,6 +80,7 @@ NodeImpl::NodeImpl(std::string name, Parameters params, int argc, char** argv, c
         [this] { force_exit(); });
   }
 
+  if (options_.heartbeat && dds_config_.discovery != Discovery::Server) graph_.set_on_change([this] { executor_.wake(); });
   try {
     dds_ = std::make_unique<DdsEntities>(name_, dds_config_, options_.observer, self_, security, &discovery_);
     created_at_ = std::chrono::steady_clock::now();
@@ -338,6 +341,9 @@ int NodeImpl::spin() {
       callback_owner_ = std::this_thread::get_id();
       for (auto* cb : due) (*cb)();
       for (size_t s : sources) drain(s);
+      // As a callback: the heartbeat reaches this participant's own gate reader in-process, whose
+      // listener must see the spin thread as the callbacks' owner (on_ready).
+      report_changed_pairs();
       callback_owner_ = std::thread::id();
     }
     delete_retired_readers();
@@ -431,13 +437,18 @@ bool NodeImpl::wait_until_paired(std::chrono::milliseconds timeout) {
   // A peer unknown yet is not paired either: every live participant announces itself each second
   // (leaseDuration_announcementperiod, dds_entities.cpp), so after that long since our participant
   // came up discovery shows them all.
-  const auto all_announced = created_at_ + kAnnouncementPeriod + kAnnouncementDelivery;
+  auto all_announced = created_at_ + kAnnouncementPeriod + kAnnouncementDelivery;
   auto next_check = std::chrono::steady_clock::now() + std::chrono::seconds(1);
   while (!executor_.stopped()) {
     bool all = true;
-    for (const auto& p : graph_.pairing_peers(guid_prefix(dds_->participant_guid()), secured_))
+    std::set<long> launch_peers_seen;
+    for (const auto& p : graph_.pairing_peers(guid_prefix(dds_->participant_guid()), secured_)) {
       all = all && ((p.paired && !p.unmatched_since) || !p.conbe || p.refused || p.host != self_.host);
+      if (p.conbe && p.host == self_.host && launch_peers_.count(p.pid)) launch_peers_seen.insert(p.pid);
+    }
     const auto now = std::chrono::steady_clock::now();
+    // Every component the launcher started before this one is known: none is left to announce itself.
+    if (!launch_peers_.empty() && launch_peers_seen == launch_peers_) all_announced = std::min(all_announced, now);
     if (all && now >= all_announced && gate_source_) {
       const auto waits_for = unpaired_pair();
       all = !waits_for;
@@ -544,9 +555,25 @@ void NodeImpl::publish_diagnostics(bool final) {
   std::lock_guard lock(mutex_);
   NodeReport r = report(false);
   // For a gating component's pairing gate (pairing_gate.hpp); no sign through a discovery server.
-  if (dds_config_.discovery != Discovery::Server) r.values[kPairedPidsKey] = format_pids(paired_pids_on_host());
+  if (dds_config_.discovery != Discovery::Server) {
+    reported_pairs_ = paired_pids_on_host();
+    r.values[kPairedPidsKey] = format_pids(*reported_pairs_);
+  }
   auto array = diagnostics_message(r, wall_clock_ns(), final);
   diagnostics_->write(&array);
+}
+
+void NodeImpl::report_changed_pairs() {
+  if (!diagnostics_ || dds_config_.discovery == Discovery::Server) return;
+  const uint64_t generation = graph_.generation();
+  if (generation == pairs_generation_) return;
+  pairs_generation_ = generation;
+  bool changed = false;
+  {
+    std::lock_guard lock(mutex_);
+    changed = reported_pairs_ && *reported_pairs_ != paired_pids_on_host();
+  }
+  if (changed) publish_diagnostics(false);
 }
 
 /// A component that ends sends its last status (the heartbeat alone would lose what it counted in

@@ -95,6 +95,9 @@ class NodeImpl {
   [[nodiscard]] std::optional<std::string> gate_waits_for();
 
   void publish_diagnostics(bool final);
+  /// On the spin thread after a change of the graph: a heartbeat at once when this component's
+  /// pairs on its host changed, instead of up to a second later (a gating component waits for it).
+  void report_changed_pairs();
   void publish_final_diagnostics();
   [[noreturn]] void force_exit();
 
@@ -110,6 +113,11 @@ class NodeImpl {
   std::chrono::steady_clock::time_point gate_reported_at_{};  // when the gate last said what it waits for
   std::mutex pairing_mutex_;  // check_pairing runs on the spin thread, or in wait_until_paired before spin()
   std::chrono::steady_clock::time_point created_at_;  // when the participant came up
+  // CONBE_LAUNCH_PEERS: the pids of the conbe components its launcher had started before it.
+  // Discovery showing them all is what the announcement period's wait is for (wait_until_paired).
+  std::set<long> launch_peers_;
+  uint64_t pairs_generation_ = 0;  // the graph's generation report_changed_pairs last looked at
+  std::optional<std::set<long>> reported_pairs_;  // paired_pids of the last heartbeat, under mutex_
   bool secured_ = false;  // DDS Security on for this participant
   std::optional<ComponentInterface> declared_;  // the declared topics resolved for the parameters (interface.hpp)
 

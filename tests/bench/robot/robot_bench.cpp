@@ -22,6 +22,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -40,6 +41,26 @@ namespace {
 int64_t wall_ns() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
       .count();
+}
+
+/// The wall time (ns since the epoch) of the first log line of `output` that holds `marker`: the
+/// runtime's lines start "YYYY-mm-ddTHH:MM:SS.mmmZ" (UTC), after "name | " for a component's. 0: none.
+int64_t logged_at_ns(const std::string& output, const std::string& marker) {
+  const auto at = output.find(marker);
+  if (at == std::string::npos) return 0;
+  const auto line_start = output.rfind('\n', at);
+  const std::string line = output.substr(line_start == std::string::npos ? 0 : line_start + 1, at);
+  std::smatch m;
+  static const std::regex stamp(R"((\d{4})-(\d{2})-(\d{2})T(\d{2}):(\d{2}):(\d{2})\.(\d{3})Z)");
+  if (!std::regex_search(line, m, stamp)) return 0;
+  std::tm t{};
+  t.tm_year = std::stoi(m[1]) - 1900;
+  t.tm_mon = std::stoi(m[2]) - 1;
+  t.tm_mday = std::stoi(m[3]);
+  t.tm_hour = std::stoi(m[4]);
+  t.tm_min = std::stoi(m[5]);
+  t.tm_sec = std::stoi(m[6]);
+  return static_cast<int64_t>(timegm(&t)) * 1'000'000'000 + std::stoll(m[7]) * 1'000'000;
 }
 
 /// What one of the launcher's components cost over the measured window.
@@ -258,6 +279,21 @@ int main(int argc, char** argv) {
               static_cast<double>(rss_kb) / 1024.0, static_cast<double>(pss_kb) / 1024.0);
   std::printf("  launch -> first frame-derived goal on the bus: %.2f s\n",
               lat.first_write_ns ? static_cast<double>(lat.first_write_ns - launch_ns) * 1e-9 : -1.0);
+  // Where the start-up goes, from the launch's own log lines (millisecond stamps).
+  const std::string live_out = live.output();
+  const std::vector<std::pair<const char*, int64_t>> phases = {
+      {"conbe-launch up, every component's --interface read", logged_at_ns(live_out, "] INFO  started ")},
+      {"the other components set up (replay starts after them)", logged_at_ns(live_out, "] INFO  started replay ")},
+      {"replay's own start", logged_at_ns(live_out, "INFO  waiting for the pipeline")},
+      {"replay's wait for the pipeline and every pair", logged_at_ns(live_out, "INFO  playing '")},
+      {"the first frames' way to the first goal on the bus", lat.first_write_ns}};
+  int64_t previous_ns = launch_ns;
+  for (const auto& [phase, at_ns] : phases) {
+    if (at_ns == 0) continue;
+    std::printf("    %5.2f s  +%4.2f s  %s\n", static_cast<double>(at_ns - launch_ns) * 1e-9,
+                static_cast<double>(at_ns - previous_ns) * 1e-9, phase);
+    previous_ns = at_ns;
+  }
   std::printf("lockstep (window 8, terminal topic motion/applied, as sim.yaml sets them), launch exit %d:\n", lock_code.value_or(-1));
   // The dataset runs at 30 fps per camera: frames / 2 / 30 seconds of robot time.
   const double dataset_s = static_cast<double>(frames) / 2.0 / 30.0;

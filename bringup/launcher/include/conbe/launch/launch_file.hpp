@@ -2,6 +2,8 @@
 // A launch file: which components to start, in which order, with which parameters and policies.
 //
 //   stop_timeout_s: 5              # per component, then SIGKILL
+//   start: in-order                # in-order: each component once the one above it is ready (its
+//                                  # default `after:`); parallel: each at once, but after its `after:`
 //   arguments:                     # launch arguments, set on the command line as NAME:=VALUE
 //     record: false                # a switch: true or false (its default), for `if:`
 //     servos:                      # a value: one of its choices (servos:=x)
@@ -23,6 +25,9 @@
 //                                   # $CONBE_READY_FILE); default: the top-level `ready`, else started
 //       wait_for_file: "${run_dir}/dxl"  # or: once this file exists
 //       ready_timeout_s: 10
+//       after: [dxl_sim]            # start once these (above it in the file) are ready; `all`: every
+//                                   # component above it; default: the one above with start: in-order,
+//                                   # none with start: parallel. One left out by its `if:` is not waited for.
 //       on_exit: continue           # continue | shutdown (a clean exit ends the whole launch)
 //       if: record                  # started only when this argument is true (e.g. record:=true)
 //       interface: none             # not a conbe component (a simulator, a script): no declared
@@ -57,6 +62,10 @@ struct ComponentSpec {
   int max_restarts = 5;
   double backoff_s = 0.5;
   std::string wait_for_file;  // the file whose existence means ready ("" = ready once started)
+  // Started once these components are ready (`after:`, names of components above it). With
+  // after_previous, the component above it that runs (start: in-order) instead.
+  bool after_previous = true;
+  std::vector<std::string> after;
   std::string ready_file;     // $CONBE_READY_FILE of this component
   double ready_timeout_s = 10.0;
   OnExit on_exit = OnExit::Continue;
