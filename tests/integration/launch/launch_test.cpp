@@ -138,6 +138,42 @@ TEST_F(Launch, StartsInOrderAndStopsInReverseOrder) {
   EXPECT_THAT(launch.output(), HasSubstr("second | args:"));  // output is prefixed with the component's name
 }
 
+// start: parallel: every component at once, but one with `after:` once those are ready. `first`
+// is ready only once the test lets it, after it saw `second` start beside it.
+TEST_F(Launch, StartsInParallelButAComponentWithAfterOnceThoseAreReady) {
+  const std::string well_behaved = script("ok.sh", kWellBehaved);
+  const std::string release = dir_.file("release");
+  const std::string held = script("held.sh", std::string(R"(#!/bin/sh
+trap 'echo "stop $NAME" >> "$EVENTS"; exit 0' TERM
+echo "start $NAME $$" >> "$EVENTS"
+while [ ! -e ")") + release + R"(" ]; do sleep 0.05; done
+echo "ready $NAME" >> "$EVENTS"
+touch "$CONBE_READY_FILE"
+while true; do sleep 0.05; done
+)");
+  Process launch({bin("conbe-launch"),
+                  launch_file(component("first", held) + component("second", well_behaved) +
+                                  component("third", well_behaved, "    after: [first]\n") +
+                                  component("fourth", well_behaved, "    after: all\n"),
+                              "stop_timeout_s: 2\nready: notify\nstart: parallel\n")});
+  ASSERT_TRUE(wait_until([&] {
+    const std::string e = read_file(events());
+    return e.find("start first") != std::string::npos && e.find("start second") != std::string::npos;
+  })) << launch.output();
+  std::this_thread::sleep_for(500ms);  // time for a wrong start of third or fourth to show
+  EXPECT_EQ(count(read_file(events()), "start"), 2) << read_file(events());
+  std::ofstream(release).put('x');
+  ASSERT_TRUE(wait_until([&] { return count(read_file(events()), "start") == 4; })) << launch.output();
+  launch.signal(SIGTERM);
+  EXPECT_EQ(launch.wait(20s), 0) << launch.output();
+  const std::string e = read_file(events());
+  EXPECT_LT(e.find("ready first"), e.find("start third")) << e;
+  EXPECT_LT(e.find("ready first"), e.find("start fourth")) << e;
+  // Stopped in reverse file order, as ever.
+  EXPECT_LT(e.find("stop fourth"), e.find("stop third")) << e;
+  EXPECT_LT(e.find("stop second"), e.find("stop first")) << e;
+}
+
 TEST_F(Launch, RestartsACrashedComponentWithBackoffThenFailsForGood) {
   const std::string crash = script("crash.sh", "#!/bin/sh\necho \"start $NAME\" >> \"$EVENTS\"\nexit 3\n");
   Process launch({bin("conbe-launch"),

@@ -247,3 +247,33 @@ TEST_F(LaunchFileTest, ServosXPicksTheXSeriesConfigsOfTheRobotsLaunchFiles) {
   ASSERT_EQ(sim.components[0].name, "dxl_sim");
   EXPECT_NE(std::find(args.begin(), args.end(), bringup + "config/dxl_sim_x.yaml"), args.end());
 }
+
+TEST_F(LaunchFileTest, InOrderEachComponentStartsAfterTheOneAboveItInParallelOnlyAfterItsAfter) {
+  const std::string components =
+      "components:\n  - {name: a, executable: x}\n  - {name: b, executable: x}\n"
+      "  - {name: c, executable: x, after: [a]}\n  - {name: d, executable: x, after: all}\n";
+  const auto in_order = load_launch_file(write(components), dir.path());
+  EXPECT_TRUE(in_order.components[1].after_previous);
+  EXPECT_FALSE(in_order.components[2].after_previous);  // its own `after:` replaces the default
+  EXPECT_THAT(in_order.components[2].after, ::testing::ElementsAre("a"));
+  const auto parallel = load_launch_file(write("start: parallel\n" + components), dir.path());
+  EXPECT_FALSE(parallel.components[0].after_previous);
+  EXPECT_FALSE(parallel.components[1].after_previous);
+  EXPECT_TRUE(parallel.components[1].after.empty());
+  EXPECT_THAT(parallel.components[3].after, ::testing::ElementsAre("a", "b", "c"));  // all: every one above it
+}
+
+TEST_F(LaunchFileTest, AnAfterOfAComponentNotAboveItOrABadStartNamesFileLineAndKey) {
+  auto error_loading = [&](const std::string& text) {
+    const std::string path = write(text);
+    return error_of([&] { (void)load_launch_file(path, dir.path()); });
+  };
+  const std::string below = error_loading(
+      "start: parallel\ncomponents:\n  - name: a\n    executable: x\n    after: [b]\n  - name: b\n    executable: x\n");
+  EXPECT_THAT(below, HasSubstr(":5"));
+  EXPECT_THAT(below, HasSubstr("'b' is no component above 'a'"));
+  EXPECT_THAT(error_loading("components:\n  - name: a\n    executable: x\n    after: everything\n"),
+              HasSubstr("expected all or a list of components above 'a', got 'everything'"));
+  EXPECT_THAT(error_loading("start: sometimes\ncomponents:\n  - name: a\n    executable: x\n"),
+              HasSubstr("expected in-order or parallel, got 'sometimes'"));
+}
