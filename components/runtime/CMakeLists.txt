@@ -58,6 +58,7 @@ add_library(conbe_runtime STATIC
   src/stop_signals.cpp
   src/node_impl.cpp
   src/interface_command_line.cpp
+  src/held_start.cpp
   src/node.cpp)
 target_include_directories(conbe_runtime PUBLIC include)
 # OpenSSL (Fast DDS's security plugins use it too): an enclave's certificate dates, checked before

@@ -61,11 +61,13 @@ int main(int argc, char** argv) {
     conbe::launch::apply_arguments(launch, overrides);  // record:=true, ...: which components run
     conbe::launch::apply_overrides(launch, overrides);
     const std::string bin_dir = std::filesystem::canonical("/proc/self/exe").parent_path().string();
-    // Every subscribed topic has a publisher in the file (or is declared external), before anything starts.
-    const auto graph = conbe::launch::read_interfaces(launch, bin_dir);
-    conbe::launch::check_wiring(launch, graph);
-    conbe::launch::write_graph(run_dir + "/graph.json", graph);  // replay's graph_file: what lockstep waits for
-    code = conbe::launch::Supervisor(std::move(launch), bin_dir, run_dir).run();
+    // Every subscribed topic has a publisher in the file (or is declared external), before any
+    // component goes past its parameters.
+    code = conbe::launch::Supervisor(std::move(launch), bin_dir, run_dir)
+               .run([&run_dir](const conbe::launch::LaunchFile& l, const std::vector<conbe::rt::ComponentInterface>& graph) {
+                 conbe::launch::check_wiring(l, graph);
+                 conbe::launch::write_graph(run_dir + "/graph.json", graph);  // replay's graph_file: what lockstep waits for
+               });
   } catch (const conbe::rt::ConfigError& e) {
     log.error("configuration error: ", e.what());
     code = 2;

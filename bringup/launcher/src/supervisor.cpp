@@ -4,22 +4,56 @@
 #include "conbe/process/child.hpp"
 #include "conbe/process/executable.hpp"
 
+#include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
 #include <sys/signalfd.h>
+#include <sys/socket.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cstring>
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <utility>
 
 namespace conbe::launch {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// How long a held component may take to tell its declared topics (it loads its libraries and
+// parameters, nothing else: 0.03-0.3 s each on a quiet machine).
+constexpr std::chrono::seconds kTellTimeout{20};
+
+/// A file descriptor, closed with its owner.
+class Fd {
+ public:
+  Fd() = default;
+  explicit Fd(int fd) : fd_(fd) {}
+  Fd(Fd&& other) noexcept : fd_(std::exchange(other.fd_, -1)) {}
+  Fd& operator=(Fd&& other) noexcept {
+    if (this != &other) {
+      reset();
+      fd_ = std::exchange(other.fd_, -1);
+    }
+    return *this;
+  }
+  Fd(const Fd&) = delete;
+  Fd& operator=(const Fd&) = delete;
+  ~Fd() { reset(); }
+  void reset() {
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = -1;
+  }
+  [[nodiscard]] int get() const { return fd_; }
+
+ private:
+  int fd_ = -1;
+};
 
 enum class State { NotStarted, Running, WaitingRestart, Done, Failed };
 
@@ -34,6 +68,10 @@ struct Child {
   Clock::time_point restart_at{};
   Clock::time_point started_at{};
   std::vector<std::size_t> after;  // the components (indices) that must be ready before its first start
+  Fd held;                  // a held start's socket (held_start.hpp), until its go
+  std::string told;         // what it wrote there: its declared topics
+  bool told_all = false;    // it closed its side
+  std::string last_line;    // of its output, for a component that could not tell its topics
 };
 
 class Run {
@@ -59,7 +97,7 @@ class Run {
     }
   }
 
-  int run() {
+  int run(const WiringCheck& check) {
     for (const auto& c : children_)
       if (c.path.empty()) {
         log_.error("component '", c.spec.name, "': executable '", c.spec.executable,
@@ -78,6 +116,7 @@ class Run {
     ::signal(SIGPIPE, SIG_IGN);
 
     report_shm(clean_zombie_shm());
+    start_held(check);
     while (true) {
       pump(std::chrono::milliseconds(50));
       reap();
@@ -105,7 +144,7 @@ class Run {
       log_.info("removed stale Fast DDS shared memory: ", r.zombie_segments, " segments, ", r.zombie_ports, " ports");
   }
 
-  void spawn(Child& c) {
+  process::SpawnOptions spawn_options(const Child& c) const {
     process::SpawnOptions options;
     options.argv = component_command(c.spec, c.path);
     // CONBE_STOP_TIMEOUT_S: the runtime forces its own exit (after its stop hooks) before our SIGKILL.
@@ -116,27 +155,109 @@ class Run {
     // restartable one leaves to come back as a new participant (components/runtime/src/pairing_watch.hpp).
     const bool restartable = c.spec.restart != RestartPolicy::Never && c.restarts < c.spec.max_restarts;
     options.env["CONBE_RESTARTABLE"] = restartable ? "1" : "0";
-    // The conbe components running already: a component that waits for its peers before its first
-    // frame (replay) need not wait out discovery's announcement period once it knows them all.
-    std::string peers;
-    for (const auto& other : children_)
-      if (&other != &c && other.live && other.spec.declares_interface)
-        peers += (peers.empty() ? "" : ",") + std::to_string(other.process->pid());
-    options.env["CONBE_LAUNCH_PEERS"] = peers;
+    options.env["CONBE_LAUNCH_PEERS"] = running_peers(c);
     for (const auto& [k, v] : c.spec.env) options.env[k] = v;
-    std::error_code ignored;
-    std::filesystem::remove(c.spec.ready_file, ignored);
     options.output = process::Output::Pipe;
     // Its own process group (a terminal's Ctrl-C reaches only the launcher, which stops the
     // components in order), and SIGTERM when the launcher dies, however it dies. It starts without
     // our blocked signals and with SIGPIPE at its default (conbe/process/child.hpp).
     options.own_process_group = true;
     options.parent_death_signal = SIGTERM;
-    c.process.emplace(std::move(options));
-    c.live = true;
+    return options;
+  }
+
+  /// The conbe components running already: a component that waits for its peers before its first
+  /// frame (replay) need not wait out discovery's announcement period once it knows them all.
+  std::string running_peers(const Child& c) const {
+    std::string peers;
+    for (const auto& other : children_)
+      if (&other != &c && other.live && other.state == State::Running && other.spec.declares_interface)
+        peers += (peers.empty() ? "" : ",") + std::to_string(other.process->pid());
+    return peers;
+  }
+
+  /// Starts the component (a restart: anew), or lets a held one go.
+  void spawn(Child& c) {
+    std::error_code ignored;
+    if (c.held.get() >= 0) {
+      const std::string go = "start " + running_peers(c) + "\n";
+      [[maybe_unused]] const ssize_t n = ::write(c.held.get(), go.data(), go.size());
+      c.held.reset();
+    } else {
+      std::filesystem::remove(c.spec.ready_file, ignored);
+      c.process.emplace(spawn_options(c));
+      c.live = true;
+    }
     c.state = State::Running;
     c.started_at = Clock::now();
     log_.info("started ", c.spec.name, " (pid ", c.process->pid(), ")");
+  }
+
+  /// Every conbe component is started held: it tells its declared topics resolved for its parameters
+  /// and waits (held_start.hpp). Once all have told them, `check` sees them; a component that could
+  /// not tell them, or a refusal, ends the launch (code 2) before any component went on.
+  void start_held(const WiringCheck& check) {
+    std::vector<Child*> held;
+    for (auto& c : children_) {
+      if (!c.spec.declares_interface) continue;
+      int sockets[2];
+      if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sockets) != 0)
+        throw std::runtime_error("cannot start " + c.spec.name + ": socketpair: " + std::strerror(errno));
+      Fd ours(sockets[0]), theirs(sockets[1]);
+      ::fcntl(ours.get(), F_SETFL, O_NONBLOCK);
+      process::SpawnOptions options = spawn_options(c);
+      options.env["CONBE_HELD_START_FD"] = std::to_string(theirs.get());
+      options.inherited_fds = {theirs.get()};
+      std::error_code ignored;
+      std::filesystem::remove(c.spec.ready_file, ignored);
+      c.process.emplace(std::move(options));
+      c.live = true;
+      c.held = std::move(ours);
+      held.push_back(&c);
+    }
+    const auto deadline = Clock::now() + kTellTimeout;
+    while (!shutting_down_ && Clock::now() < deadline) {
+      bool waiting = false;
+      for (Child* c : held) {
+        char buffer[4096];
+        ssize_t n = 0;
+        while (!c->told_all && (n = ::read(c->held.get(), buffer, sizeof(buffer))) > 0)
+          c->told.append(buffer, static_cast<std::size_t>(n));
+        if (n == 0 || (n < 0 && errno != EAGAIN && errno != EINTR)) c->told_all = true;
+        waiting = waiting || !c->told_all;
+      }
+      if (!waiting) break;
+      pump(std::chrono::milliseconds(5));
+    }
+    if (shutting_down_) return;  // SIGINT/SIGTERM meanwhile: stopped as ever
+    try {
+      std::vector<rt::ComponentInterface> graph;
+      for (Child* c : held) {
+        const std::string what = launch_.path + ": component '" + c->spec.name + "': its declared topics: ";
+        if (!c->told_all)
+          throw rt::ConfigError(what + c->spec.executable + " did not tell them within " + std::to_string(kTellTimeout.count()) +
+                                " s (is it a conbe component? a launch file says 'interface: none' for one that is not)");
+        if (c->told.empty()) {
+          for (int i = 0; i < 20 && c->process->output_fd() >= 0; ++i) pump(std::chrono::milliseconds(50));  // its last words
+          const auto status = c->process->wait(std::chrono::milliseconds(2000));
+          if (status) c->live = false;
+          throw rt::ConfigError(what + c->spec.executable + (status ? " " + status->describe() : std::string(" closed its socket")) +
+                                " before it told them" + (c->last_line.empty() ? "" : ": " + c->last_line) +
+                                (status && status->exit_code() == 2
+                                     ? ""
+                                     : " (is it a conbe component? a launch file says 'interface: none' for one that is not)"));
+        }
+        auto interfaces = rt::interfaces_from_json(c->told, c->spec.executable + "'s declared topics");
+        if (interfaces.size() != 1)
+          throw rt::ConfigError(what + c->spec.executable + " told " + std::to_string(interfaces.size()) + " interfaces, not one");
+        graph.push_back(std::move(interfaces.front()));
+        graph.back().component = c->spec.name;
+      }
+      check(launch_, graph);
+    } catch (const rt::ConfigError& e) {
+      log_.error("configuration error: ", e.what());
+      begin_shutdown(2);
+    }
   }
 
   void close_output(Child& c) {
@@ -173,7 +294,8 @@ class Run {
       Child& c = *owners[i];
       const bool open = c.process->read_output(c.pending);
       for (size_t pos = c.pending.find('\n'); pos != std::string::npos; pos = c.pending.find('\n')) {
-        print_line(c, c.pending.substr(0, pos));
+        c.last_line = c.pending.substr(0, pos);
+        print_line(c, c.last_line);
         c.pending.erase(0, pos + 1);
       }
       if (!open) close_output(c);  // the child closed its output (it exited)
@@ -274,8 +396,10 @@ class Run {
     shutting_down_ = true;
     exit_code_ = std::max(exit_code_, code);
     stop_index_ = children_.size();
-    for (auto& c : children_)
+    for (auto& c : children_) {
       if (c.state == State::WaitingRestart) c.state = State::Done;
+      c.held.reset();  // a held component ends at once (held_start.hpp)
+    }
   }
 
   /// Stops one component at a time, last started first. Returns true when all have stopped.
@@ -334,6 +458,6 @@ std::vector<std::string> component_command(const ComponentSpec& spec, const std:
 Supervisor::Supervisor(LaunchFile launch, std::string bin_dir, std::string run_dir)
     : launch_(std::move(launch)), bin_dir_(std::move(bin_dir)), run_dir_(std::move(run_dir)), log_("launch") {}
 
-int Supervisor::run() { return Run(launch_, bin_dir_, run_dir_, log_).run(); }
+int Supervisor::run(const WiringCheck& check) { return Run(launch_, bin_dir_, run_dir_, log_).run(check); }
 
 }  // namespace conbe::launch

@@ -108,6 +108,7 @@ Child::Child(SpawnOptions options) : stop_grace_(options.stop_grace) {
       ::dup2(out_fd, STDOUT_FILENO);
       ::dup2(out_fd, STDERR_FILENO);
     }
+    for (const int fd : options.inherited_fds) ::fcntl(fd, F_SETFD, 0);
     if (!options.working_dir.empty() && ::chdir(options.working_dir.c_str()) != 0) fail_in_child(cannot_enter);
     ::execve(argv_ptrs[0], argv_ptrs.data(), env_ptrs.data());
     fail_in_child(cannot_execute);

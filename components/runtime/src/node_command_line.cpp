@@ -1,6 +1,7 @@
 #include "node_command_line.hpp"
 
 #include "conbe/runtime/command_line.hpp"
+#include "held_start.hpp"
 #include "interface_command_line.hpp"
 
 #include <CLI/CLI.hpp>
@@ -35,6 +36,7 @@ NodeCommandLine parse_node_command_line(const std::string& name, Parameters& par
   params.load(cli.params_file(), cli.overrides());
   out.declared = interface_cli.resolve(name, params, {options.heartbeat, options.observer, options.gates_pairing});
   if (interface_cli.printed()) throw ExitRequested(0);
+  hold_until_launched(out.declared);  // started by conbe-launch: its go after the wiring check
   return out;
 }
 

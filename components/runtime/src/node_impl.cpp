@@ -565,13 +565,27 @@ void NodeImpl::publish_diagnostics(bool final) {
 
 void NodeImpl::report_changed_pairs() {
   if (!diagnostics_ || dds_config_.discovery == Discovery::Server) return;
-  const uint64_t generation = graph_.generation();
-  if (generation == pairs_generation_) return;
-  pairs_generation_ = generation;
+  // Once the graph has been still for a moment: a pair completes on both sides at about the same
+  // time, and a heartbeat sent before the peer's reader matched our writer on its side is not
+  // delivered to it (a volatile reader gets only what is written after its match).
+  constexpr std::chrono::milliseconds kStill{100};
+  const auto now = std::chrono::steady_clock::now();
+  if (const uint64_t generation = graph_.generation(); generation != pairs_generation_) {
+    pairs_generation_ = generation;
+    pairs_changed_at_ = now;
+    executor_.wake_at(now + kStill);
+    return;
+  }
+  if (!pairs_changed_at_ || now < *pairs_changed_at_ + kStill) return;
+  pairs_changed_at_.reset();
   bool changed = false;
   {
     std::lock_guard lock(mutex_);
-    changed = reported_pairs_ && *reported_pairs_ != paired_pids_on_host();
+    // A new reader (a gating component's) may have had no heartbeat yet: one written before its
+    // side matched did not reach it, even one written after our side matched.
+    const int readers = diagnostics_->matched();
+    changed = (reported_pairs_ && *reported_pairs_ != paired_pids_on_host()) || readers > readers_seen_;
+    readers_seen_ = readers;
   }
   if (changed) publish_diagnostics(false);
 }

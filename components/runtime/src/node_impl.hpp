@@ -95,8 +95,9 @@ class NodeImpl {
   [[nodiscard]] std::optional<std::string> gate_waits_for();
 
   void publish_diagnostics(bool final);
-  /// On the spin thread after a change of the graph: a heartbeat at once when this component's
-  /// pairs on its host changed, instead of up to a second later (a gating component waits for it).
+  /// On the spin thread after a change of the graph: a heartbeat 0.1 s after the graph's last
+  /// change when this component's pairs on its host changed or its heartbeat has a new reader,
+  /// instead of up to a second later (a gating component waits for it).
   void report_changed_pairs();
   void publish_final_diagnostics();
   [[noreturn]] void force_exit();
@@ -117,7 +118,9 @@ class NodeImpl {
   // Discovery showing them all is what the announcement period's wait is for (wait_until_paired).
   std::set<long> launch_peers_;
   uint64_t pairs_generation_ = 0;  // the graph's generation report_changed_pairs last looked at
+  std::optional<std::chrono::steady_clock::time_point> pairs_changed_at_;  // when it last saw it change
   std::optional<std::set<long>> reported_pairs_;  // paired_pids of the last heartbeat, under mutex_
+  int readers_seen_ = 0;  // the readers the heartbeat's writer had matched at report_changed_pairs' last look
   bool secured_ = false;  // DDS Security on for this participant
   std::optional<ComponentInterface> declared_;  // the declared topics resolved for the parameters (interface.hpp)
 

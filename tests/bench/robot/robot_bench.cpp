@@ -282,7 +282,7 @@ int main(int argc, char** argv) {
   // Where the start-up goes, from the launch's own log lines (millisecond stamps).
   const std::string live_out = live.output();
   const std::vector<std::pair<const char*, int64_t>> phases = {
-      {"conbe-launch up, every component's --interface read", logged_at_ns(live_out, "] INFO  started ")},
+      {"conbe-launch up, every component held and its declared topics read", logged_at_ns(live_out, "] INFO  started ")},
       {"the other components set up (replay starts after them)", logged_at_ns(live_out, "] INFO  started replay ")},
       {"replay's own start", logged_at_ns(live_out, "INFO  waiting for the pipeline")},
       {"replay's wait for the pipeline and every pair", logged_at_ns(live_out, "INFO  playing '")},

@@ -4,12 +4,19 @@
 #include "conbe/runtime/declared_topics.hpp"
 #include "conbe/runtime/interface_query.hpp"
 #include "conbe/runtime/node.hpp"
+#include "conbe/process/child.hpp"
 #include "conbe/testing/process.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <cstdlib>
+#include <optional>
+#include <thread>
 #include <map>
 #include <memory>
 
@@ -126,4 +133,76 @@ TEST(DeclaredTopics, TheRuntimesOwnTopicsNameTheTypesItWrites) {
   EXPECT_EQ(types.at("rt/diagnostics"), conbe::rt::type_info<diagnostic_msgs::msg::DiagnosticArray>().name);
   EXPECT_EQ(types.at("rt/conbe/parameters"), conbe::rt::type_info<conbe_msgs::msg::NodeParameters>().name);
   EXPECT_EQ(types.at("ros_discovery_info"), conbe::rt::type_info<rmw_dds_common::msg::ParticipantEntitiesInfo>().name);
+}
+
+namespace {
+
+/// conbe-dopamine started as conbe-launch starts it (held_start.hpp): with a socket to us.
+struct HeldDopamine {
+  int ours = -1;
+  std::optional<conbe::process::Child> child;
+  explicit HeldDopamine(const std::string& domain) {
+    int sockets[2];
+    EXPECT_EQ(::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sockets), 0);
+    ours = sockets[0];
+    conbe::process::SpawnOptions options;
+    options.argv = {bin("conbe-dopamine")};
+    options.env = {{"CONBE_HELD_START_FD", std::to_string(sockets[1])}, {"ROS_DOMAIN_ID", domain}, {"ROS_LOCALHOST_ONLY", "1"}};
+    options.inherited_fds = {sockets[1]};
+    options.output = conbe::process::Output::Pipe;
+    options.stop_grace = std::chrono::milliseconds(5000);
+    child.emplace(std::move(options));
+    ::close(sockets[1]);
+  }
+  ~HeldDopamine() {
+    if (ours >= 0) ::close(ours);
+  }
+  /// What it tells before it waits: everything up to its end of the socket.
+  std::string told() const {
+    std::string text;
+    char buffer[4096];
+    for (ssize_t n; (n = ::read(ours, buffer, sizeof(buffer))) > 0;) text.append(buffer, static_cast<std::size_t>(n));
+    return text;
+  }
+};
+
+bool has_participant(const conbe::rt::Node& node, long pid) {
+  const auto all = node.participants();
+  return std::any_of(all.begin(), all.end(), [pid](const conbe::rt::ParticipantInfo& p) { return p.pid == pid; });
+}
+
+}  // namespace
+
+// conbe-launch runs each component once: held, it tells its declared topics and has no DDS
+// participant until its go; the go's pids become its CONBE_LAUNCH_PEERS. A launcher that closes
+// the socket instead (a wiring error elsewhere) ends it at once, with code 0.
+TEST(HeldStart, AHeldComponentTellsItsTopicsAndHasNoParticipantUntilItsGo) {
+  auto observer = declared_node({});
+  const std::string domain = std::getenv("ROS_DOMAIN_ID");
+  HeldDopamine held(domain);
+  const auto interfaces = conbe::rt::interfaces_from_json(held.told(), "conbe-dopamine's declared topics");
+  ASSERT_EQ(interfaces.size(), 1u);
+  EXPECT_THAT(topics(interfaces.front(), conbe::rt::Direction::Publish), ::testing::Contains("rt/conbe/dopamine"));
+  EXPECT_THAT(topics(interfaces.front(), conbe::rt::Direction::Subscribe), ::testing::Contains("rt/conbe/features/hand"));
+  const long pid = held.child->pid();
+  // Held: no participant, however long we look (a participant is discovered here within 0.1-0.5 s).
+  EXPECT_FALSE(conbe::testing::wait_until([&] { return has_participant(*observer, pid); }, 3s));
+  const std::string go = "start 4242\n";
+  ASSERT_EQ(::write(held.ours, go.data(), go.size()), static_cast<ssize_t>(go.size()));
+  EXPECT_TRUE(conbe::testing::wait_until([&] { return has_participant(*observer, pid); }, 20s));
+  held.child->signal(SIGTERM);
+  const auto status = held.child->wait(20s);
+  ASSERT_TRUE(status);
+  EXPECT_EQ(status->exit_code(), 0);
+
+  HeldDopamine refused(domain);
+  (void)refused.told();
+  ::close(refused.ours);
+  refused.ours = -1;
+  const auto refused_status = refused.child->wait(20s);
+  ASSERT_TRUE(refused_status);
+  EXPECT_EQ(refused_status->exit_code(), 0);
+  std::string output;
+  while (refused.child->read_output(output)) std::this_thread::sleep_for(10ms);
+  EXPECT_THAT(output, Not(HasSubstr("[dopamine]"))) << output;  // it logged nothing: it never ran
 }

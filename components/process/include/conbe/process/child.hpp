@@ -38,6 +38,8 @@ struct SpawnOptions {
   bool own_process_group = false;                // a terminal's Ctrl-C then reaches only us, not the child
   std::optional<int> parent_death_signal;        // PR_SET_PDEATHSIG: sent to the child when we die, however
   std::chrono::milliseconds stop_grace{5000};    // the destructor's wait between SIGTERM and SIGKILL
+  std::vector<int> inherited_fds;                // open in the child under the same numbers (every other
+                                                 // descriptor of ours is close-on-exec)
 };
 
 class Child {
