@@ -157,4 +157,22 @@ TEST(Executor, ATimerComesDueThroughNext) {
   EXPECT_EQ(fired, 1);
 }
 
+TEST(Executor, WakeAtReturnsOnceWithoutWorkNoSoonerThanAsked) {
+  Executor executor;
+  const auto asked = Clock::now() + 20ms;
+  executor.wake_at(asked + 1h);  // a later one asked first: the earliest counts
+  executor.wake_at(asked);
+  std::vector<size_t> sources;
+  std::vector<std::function<void()>*> due;
+  ASSERT_TRUE(executor.next(sources, due));
+  EXPECT_GE(Clock::now(), asked);
+  EXPECT_TRUE(sources.empty());
+  EXPECT_TRUE(due.empty());
+  // Spent: a source made ready now comes out alone, and nothing else is pending.
+  const size_t s = executor.add_source();
+  executor.notify_ready(s);
+  ASSERT_TRUE(executor.next(sources, due));
+  EXPECT_EQ(sources, (std::vector<size_t>{s}));
+}
+
 }  // namespace
