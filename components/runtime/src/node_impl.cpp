@@ -576,7 +576,11 @@ void NodeImpl::report_changed_pairs() {
     executor_.wake_at(now + kStill);
     return;
   }
-  if (!pairs_changed_at_ || now < *pairs_changed_at_ + kStill) return;
+  if (!pairs_changed_at_) return;
+  if (now < *pairs_changed_at_ + kStill) {
+    executor_.wake_at(*pairs_changed_at_ + kStill);  // an earlier wake-up may have taken this one's place
+    return;
+  }
   pairs_changed_at_.reset();
   bool changed = false;
   {
