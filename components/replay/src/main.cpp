@@ -402,7 +402,8 @@ int main(int argc, char** argv) {
       .integer("window", 8, 1, 31, "frames", "lockstep: frames in flight, below the Pipeline QoS depth (32)")
       .flag("wait_for_graph", true, "wait until features and terminal topics are connected, and every component discovery shows paired with us, before starting")
       .texts("graph_topics", std::vector<std::string>{},
-             "more topics to wait for (a publisher and a subscriber each): the chain between features and the terminal")
+             "more topics to wait for (a publisher and a subscriber each): the chain between features and the terminal; "
+             "with --all, the played topics whose subscribers must be there before the first message")
       .text("graph_file", std::string(""),
             "the declared topics of the launch (conbe-launch writes ${run_dir}/graph.json): wait also for every topic "
             "one of its components publishes and another subscribes; empty: graph_topics only")
@@ -538,8 +539,8 @@ int main(int argc, char** argv) {
       throw conbe::rt::ConfigError("lockstep needs terminal_topics and a lockstep_camera that the dataset has");
     if (r->recording) r->has_terminal = r->has_terminal && r->lockstep_topic.has_value();
 
+    for (const auto& topic : p.get_strings("graph_topics")) graph.push_back(topic);
     if (!all) {
-      for (const auto& topic : p.get_strings("graph_topics")) graph.push_back(topic);
       if (const std::string f = p.get_string("graph_file"); !f.empty())
         for (const auto& topic : launch_graph_topics(p.resolve_path(f)))
           if (std::find(graph.begin(), graph.end(), topic) == graph.end()) graph.push_back(topic);

@@ -83,9 +83,12 @@ TEST_F(RecordingReplay, AllPlaysEveryMessageInOrderAsRecorded) {
   t.collect("features/head", conbe::rt::Qos::Pipeline, head);
   t.collect("features/hand", conbe::rt::Qos::Pipeline, hand);
   t.start();
-  Process replay({bin("conbe-replay"), "--all", file, "mode:=scaled", "speed:=10"});
+  // Played as soon as this listener's readers are there: without graph_topics, --all waits only
+  // settle_s, and under load one run in a few lost its first message before discovery had shown them.
+  Process replay({bin("conbe-replay"), "--all", file, "mode:=scaled", "speed:=10", "graph_topics:=[features/head, features/hand]"});
   ASSERT_EQ(replay.wait(60s), 0) << replay.output();
   EXPECT_NE(replay.output().find("done: 24 recorded messages published"), std::string::npos) << replay.output();
+  EXPECT_NE(replay.output().find("waiting for the pipeline (2 topics)"), std::string::npos) << replay.output();
   ASSERT_TRUE(t.wait(5s, [&] { return hand.size() == kFrames && head.size() == kFrames; })) << hand.size() << " " << head.size();
   std::lock_guard lock(t.mutex());
   std::vector<uint64_t> all(kFrames);
