@@ -3,6 +3,7 @@
 #include "conbe/launch/shm_cleaner.hpp"
 #include "conbe/process/child.hpp"
 #include "conbe/process/executable.hpp"
+#include "conbe/runtime/interface_query.hpp"
 
 #include <fcntl.h>
 #include <poll.h>
@@ -176,17 +177,22 @@ class Run {
     return peers;
   }
 
+  /// A new process of the component (its ready file from an earlier one removed first).
+  void start_process(Child& c, process::SpawnOptions options) {
+    std::error_code ignored;
+    std::filesystem::remove(c.spec.ready_file, ignored);
+    c.process.emplace(std::move(options));
+    c.live = true;
+  }
+
   /// Starts the component (a restart: anew), or lets a held one go.
   void spawn(Child& c) {
-    std::error_code ignored;
     if (c.held.get() >= 0) {
       const std::string go = "start " + running_peers(c) + "\n";
       [[maybe_unused]] const ssize_t n = ::write(c.held.get(), go.data(), go.size());
       c.held.reset();
     } else {
-      std::filesystem::remove(c.spec.ready_file, ignored);
-      c.process.emplace(spawn_options(c));
-      c.live = true;
+      start_process(c, spawn_options(c));
     }
     c.state = State::Running;
     c.started_at = Clock::now();
@@ -208,10 +214,7 @@ class Run {
       process::SpawnOptions options = spawn_options(c);
       options.env["CONBE_HELD_START_FD"] = std::to_string(theirs.get());
       options.inherited_fds = {theirs.get()};
-      std::error_code ignored;
-      std::filesystem::remove(c.spec.ready_file, ignored);
-      c.process.emplace(std::move(options));
-      c.live = true;
+      start_process(c, std::move(options));
       c.held = std::move(ours);
       held.push_back(&c);
     }
@@ -236,16 +239,14 @@ class Run {
         const std::string what = launch_.path + ": component '" + c->spec.name + "': its declared topics: ";
         if (!c->told_all)
           throw rt::ConfigError(what + c->spec.executable + " did not tell them within " + std::to_string(kTellTimeout.count()) +
-                                " s (is it a conbe component? a launch file says 'interface: none' for one that is not)");
+                                " s" + rt::kNotAConbeComponentHint);
         if (c->told.empty()) {
           for (int i = 0; i < 20 && c->process->output_fd() >= 0; ++i) pump(std::chrono::milliseconds(50));  // its last words
           const auto status = c->process->wait(std::chrono::milliseconds(2000));
           if (status) c->live = false;
           throw rt::ConfigError(what + c->spec.executable + (status ? " " + status->describe() : std::string(" closed its socket")) +
                                 " before it told them" + (c->last_line.empty() ? "" : ": " + c->last_line) +
-                                (status && status->exit_code() == 2
-                                     ? ""
-                                     : " (is it a conbe component? a launch file says 'interface: none' for one that is not)"));
+                                (status && status->exit_code() == 2 ? "" : rt::kNotAConbeComponentHint));
         }
         auto interfaces = rt::interfaces_from_json(c->told, c->spec.executable + "'s declared topics");
         if (interfaces.size() != 1)

@@ -12,8 +12,8 @@ namespace conbe::rt {
 namespace {
 
 // Exit code 2 is a conbe component refusing its parameters: its own message says why. Any other
-// failure, no answer, or output that is no interface may well be a program that is no conbe component.
-constexpr const char* kNotConbe = " (is it a conbe component? a launch file says 'interface: none' for one that is not)";
+// failure, no answer, or output that is no interface may well be a program that is no conbe
+// component (kNotAConbeComponentHint).
 
 std::string last_line(std::string text) {
   while (!text.empty() && text.back() == '\n') text.pop_back();
@@ -44,7 +44,7 @@ std::string seconds(std::chrono::milliseconds d) { return std::to_string(static_
 void conclude(Query& q, bool timed_out, std::chrono::milliseconds timeout) {
   if (timed_out) {
     q.child->stop(std::chrono::milliseconds(0));
-    q.answer.error = q.exe + " --interface did not answer within " + seconds(timeout) + kNotConbe;
+    q.answer.error = q.exe + " --interface did not answer within " + seconds(timeout) + kNotAConbeComponentHint;
     return;
   }
   const auto status = q.child->wait(timeout);
@@ -55,7 +55,7 @@ void conclude(Query& q, bool timed_out, std::chrono::milliseconds timeout) {
   }
   if (status->code() != 0) {
     q.answer.error = q.exe + " --interface failed (" + status->describe() + ")" +
-                     (q.output.empty() ? std::string("") : ": " + last_line(q.output)) + (status->code() == 2 ? "" : kNotConbe);
+                     (q.output.empty() ? std::string("") : ": " + last_line(q.output)) + (status->code() == 2 ? "" : kNotAConbeComponentHint);
     return;
   }
   try {
@@ -66,7 +66,7 @@ void conclude(Query& q, bool timed_out, std::chrono::milliseconds timeout) {
       q.answer.error = q.exe + " --interface printed " + std::to_string(interfaces.size()) + " interfaces, not one";
     }
   } catch (const ConfigError& e) {  // InterfaceError, or the reader's own (no JSON object at all)
-    q.answer.error = e.what() + std::string(kNotConbe);
+    q.answer.error = e.what() + std::string(kNotAConbeComponentHint);
   }
 }
 

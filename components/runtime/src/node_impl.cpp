@@ -55,8 +55,11 @@ NodeImpl::NodeImpl(std::string name, Parameters params, int argc, char** argv, c
   // Set by conbe-launch for a component it restarts on failure (pairing_watch.hpp).
   if (const char* restartable = std::getenv("CONBE_RESTARTABLE")) self_.restartable = std::string(restartable) == "1";
   self_.started_ns = wall_clock_ns();
-  if (const char* peers = std::getenv("CONBE_LAUNCH_PEERS"))
-    if (auto pids = parse_pids(peers)) launch_peers_ = std::move(*pids);
+  if (const char* peers = std::getenv("CONBE_LAUNCH_PEERS")) {
+    auto pids = parse_pids(peers);
+    if (!pids) throw ConfigError(std::string("$CONBE_LAUNCH_PEERS: expected pids separated by commas, got '") + peers + "'");
+    launch_peers_ = std::move(*pids);
+  }
   try {
     pairing_ = std::make_unique<PairingWatch>(
         pairing_timeout_from_environment(secured_ ? kSecuredPairingTimeout : kPairingTimeout));

@@ -206,3 +206,10 @@ TEST(HeldStart, AHeldComponentTellsItsTopicsAndHasNoParticipantUntilItsGo) {
   while (refused.child->read_output(output)) std::this_thread::sleep_for(10ms);
   EXPECT_THAT(output, Not(HasSubstr("[dopamine]"))) << output;  // it logged nothing: it never ran
 }
+
+// The launcher's list of peers is read, never guessed: a malformed one is a clear error.
+TEST(HeldStart, AMalformedListOfLaunchPeersIsAConfigurationError) {
+  Process dopamine({bin("conbe-dopamine")}, {{"CONBE_LAUNCH_PEERS", "12,x"}});
+  EXPECT_EQ(dopamine.wait(20s), 2) << dopamine.output();
+  EXPECT_THAT(dopamine.output(), HasSubstr("$CONBE_LAUNCH_PEERS: expected pids separated by commas, got '12,x'"));
+}

@@ -53,6 +53,11 @@ struct LaunchFileTest : ::testing::Test {
     std::ofstream(path) << text;
     return path;
   }
+  /// The error loading `text` as a launch file gives ("" when it loads).
+  std::string error_loading(const std::string& text) {
+    const std::string path = write(text);
+    return error_of([&] { (void)load_launch_file(path, dir.path()); });
+  }
 };
 
 }  // namespace
@@ -205,10 +210,6 @@ TEST_F(LaunchFileTest, AnUnknownArgumentIsAnErrorListingTheFilesArguments) {
 }
 
 TEST_F(LaunchFileTest, BadDeclarationsAndSubstitutionsNameFileLineAndKey) {
-  auto error_loading = [&](const std::string& text) {
-    const std::string path = write(text);
-    return error_of([&] { (void)load_launch_file(path, dir.path()); });
-  };
   const std::string unknown = error_loading("components:\n  - name: a\n    executable: b\n    args: [\"${servos}\"]\n");
   EXPECT_THAT(unknown, HasSubstr(":4"));
   EXPECT_THAT(unknown, HasSubstr("'${servos}' names nothing of this file (it has ${config_dir}, ${run_dir})"));
@@ -264,10 +265,6 @@ TEST_F(LaunchFileTest, InOrderEachComponentStartsAfterTheOneAboveItInParallelOnl
 }
 
 TEST_F(LaunchFileTest, AnAfterOfAComponentNotAboveItOrABadStartNamesFileLineAndKey) {
-  auto error_loading = [&](const std::string& text) {
-    const std::string path = write(text);
-    return error_of([&] { (void)load_launch_file(path, dir.path()); });
-  };
   const std::string below = error_loading(
       "start: parallel\ncomponents:\n  - name: a\n    executable: x\n    after: [b]\n  - name: b\n    executable: x\n");
   EXPECT_THAT(below, HasSubstr(":5"));

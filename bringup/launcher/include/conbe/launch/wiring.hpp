@@ -1,7 +1,7 @@
 #pragma once
-// The wiring of a launch file, checked before anything starts: every component declares its topics
-// (conbe/runtime/interface.hpp), and `conbe-X --interface` prints them resolved for the parameters
-// the launch file gives it. A topic a component subscribes that no component of the file publishes
+// The wiring of a launch file, checked before any component goes past its parameters: every
+// component declares its topics (conbe/runtime/interface.hpp), resolved for the parameters the
+// launch file gives it (told by each held component, supervisor.hpp; or `conbe-X --interface`). A topic a component subscribes that no component of the file publishes
 // is a wiring error naming the component, the topic and the file, unless the file lists it under
 // `external_topics:` (what comes from outside by design, e.g. a monitor host's view of the robot).
 // A component that is no conbe component (a simulator, a script) says `interface: none`.
@@ -14,9 +14,10 @@
 
 namespace conbe::launch {
 
-/// Each component's interface (named as in the launch file), in the file's order; components with
-/// `interface: none` and executables that do not exist (the supervisor reports those) are left
-/// out. Throws rt::ConfigError naming the component when its --interface fails (a bad parameter).
+/// Each component's interface (named as in the launch file), from `--interface` runs: for a check
+/// of a file without launching it (conbe-launch reads its held components instead). In the file's
+/// order; components with `interface: none` and executables that do not exist (the supervisor
+/// reports those) are left out. Throws rt::ConfigError naming the component when its --interface fails (a bad parameter).
 [[nodiscard]] std::vector<rt::ComponentInterface> read_interfaces(const LaunchFile& launch, const std::string& bin_dir);
 
 /// Throws rt::ConfigError listing every subscription of `graph` that nothing of it publishes (and

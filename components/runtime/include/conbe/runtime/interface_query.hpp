@@ -1,7 +1,8 @@
 #pragma once
 // Asks executables for their declared interfaces: runs `EXE --interface ARGS...` (its parameters as
-// it will be started with) and reads the JSON it prints (interface.hpp). conbe-launch and
-// conbe-keystore's policy use it; nothing of DDS starts in the child.
+// it will be started with) and reads the JSON it prints (interface.hpp). conbe-keystore's policy and
+// the check of the shipped launch files use it (conbe-launch itself reads the same JSON from its held
+// components, components/runtime/src/held_start.hpp); nothing of DDS starts in the child.
 
 #include "conbe/runtime/interface.hpp"
 
@@ -11,6 +12,10 @@
 #include <vector>
 
 namespace conbe::rt {
+
+/// Said of an executable that could not tell its interface other than by refusing its parameters.
+inline constexpr const char* kNotAConbeComponentHint =
+    " (is it a conbe component? a launch file says 'interface: none' for one that is not)";
 
 /// One executable's answer: its interface, or why there is none.
 struct InterfaceAnswer {
