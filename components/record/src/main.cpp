@@ -213,6 +213,10 @@ int main(int argc, char** argv) {
     node.log().info("recording to ", r->output, " (", p.get_string("compression"), ")");
 
     r->discover();
+    // At once on a change of the graph: a replay that gates on every pair plays its first frame as
+    // soon as we report ours, and our readers of its topics must be there by then. The period stays
+    // as a backstop.
+    node.on_graph_change([r] { r->discover(); });
     node.every(std::chrono::milliseconds(static_cast<int64_t>(p.get_double("discovery_period_s") * 1000)), [r] { r->discover(); });
     node.every(std::chrono::seconds(1), [r] { r->report(false); });
     // The summary is written as spin() returns (or before a forced exit), whatever DDS does after.

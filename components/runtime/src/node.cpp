@@ -76,6 +76,8 @@ void Node::every(std::chrono::nanoseconds period, std::function<void()> callback
   impl_->executor_.add_timer(period, std::move(callback));
 }
 
+void Node::on_graph_change(std::function<void()> callback) { impl_->on_graph_change(std::move(callback)); }
+
 void Node::set_status(Health level, const std::string& message) { impl_->set_status(level, message); }
 void Node::set_value(const std::string& key, const std::string& value) { impl_->set_value(key, value); }
 

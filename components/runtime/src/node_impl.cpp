@@ -83,7 +83,8 @@ NodeImpl::NodeImpl(std::string name, Parameters params, int argc, char** argv, c
         [this] { force_exit(); });
   }
 
-  if (options_.heartbeat && dds_config_.discovery != Discovery::Server) graph_.set_on_change([this] { executor_.wake(); });
+  // The spin thread looks at every change: Node::on_graph_change, and the heartbeat on a change of pairs.
+  graph_.set_on_change([this] { executor_.wake(); });
   try {
     dds_ = std::make_unique<DdsEntities>(name_, dds_config_, options_.observer, self_, security, &discovery_);
     created_at_ = std::chrono::steady_clock::now();
@@ -344,6 +345,11 @@ int NodeImpl::spin() {
       callback_owner_ = std::this_thread::get_id();
       for (auto* cb : due) (*cb)();
       for (size_t s : sources) drain(s);
+      // First, so that what they subscribe to is in the graph the pairs below are reported from.
+      if (const uint64_t generation = graph_.generation(); generation != callbacks_generation_) {
+        callbacks_generation_ = generation;
+        for (auto& cb : graph_callbacks_) cb();
+      }
       // As a callback: the heartbeat reaches this participant's own gate reader in-process, whose
       // listener must see the spin thread as the callbacks' owner (on_ready).
       report_changed_pairs();

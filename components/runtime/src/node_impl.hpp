@@ -67,6 +67,8 @@ class NodeImpl {
   [[nodiscard]] bool gates_every_pair() const { return gate_source_.has_value(); }
   /// What the pairing gate waits for now (NodeOptions::gates_pairing), or nullopt.
   [[nodiscard]] std::optional<std::string> unpaired_pair();
+  /// Node::on_graph_change (before spin()).
+  void on_graph_change(std::function<void()> callback) { graph_callbacks_.push_back(std::move(callback)); }
  private:
   std::shared_ptr<WriterImpl> make_dds_writer(const std::string& dds_name, Qos qos, const TypeInfo& type, bool in_graph);
   void publish_graph();
@@ -117,6 +119,8 @@ class NodeImpl {
   // CONBE_LAUNCH_PEERS: the pids of the conbe components its launcher had started before it.
   // Discovery showing them all is what the announcement period's wait is for (wait_until_paired).
   std::set<long> launch_peers_;
+  std::vector<std::function<void()>> graph_callbacks_;  // Node::on_graph_change
+  uint64_t callbacks_generation_ = 0;  // the graph's generation they last ran for
   uint64_t pairs_generation_ = 0;  // the graph's generation report_changed_pairs last looked at
   std::optional<std::chrono::steady_clock::time_point> pairs_changed_at_;  // when it last saw it change
   std::optional<std::set<long>> reported_pairs_;  // paired_pids of the last heartbeat, under mutex_

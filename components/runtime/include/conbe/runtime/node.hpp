@@ -188,6 +188,11 @@ class Node {
   /// pipeline components compute from their inputs' stamps.
   void every(std::chrono::nanoseconds period, std::function<void()> callback);
 
+  /// Run on the spin thread after discovery's graph changed (an endpoint or participant came,
+  /// went or matched): a recorder subscribes to a new topic there, before this component's next
+  /// heartbeat says whom it has paired with (a gating replay would otherwise play into the gap).
+  void on_graph_change(std::function<void()> callback);
+
   /// Diagnostics: health level, a readable status, and key/values; published at 1 Hz on
   /// `diagnostics` as one DiagnosticStatus named after the component.
   void set_status(Health level, const std::string& message);
