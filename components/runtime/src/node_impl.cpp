@@ -359,6 +359,11 @@ int NodeImpl::spin() {
   }
   spinning_ = false;
   stop_hooks_.run(log_);
+  // A DDS thread may still be inside a callback (on_ready drains there): wait for it, so that the
+  // counts below include the sample it took and logged. No callback starts after: drain takes
+  // nothing once the executor is stopped. (Without this, a listener once logged 402 samples and
+  // reported 401 received.)
+  { std::lock_guard callbacks(callback_mutex_); }
   // After the stop hooks (nothing may delay hw_dynamixel's torque-off).
   publish_final_diagnostics();
   // What went through each topic, for soaks and benchmarks (conbe-bench-soak compares published
@@ -383,7 +388,8 @@ void NodeImpl::drain(size_t source) {
   dds::SampleInfo info;
   while (!executor_.stopped() && !e->closed &&
          e->reader->take_next_sample(e->sample.get(), &info) == ReturnCode_t::RETCODE_OK) {
-    // On the executor's thread, as `received` and the diagnostics that read both.
+    // Under callback_mutex_ (the spin thread's or a DDS thread's, on_ready), as the diagnostics that
+    // read `received` and the gaps.
     e->gaps.saw(writer_id(info.sample_identity.writer_guid()), static_cast<uint64_t>(info.sample_identity.sequence_number().to64long()));
     if (!info.valid_data) continue;
     ++e->received;
