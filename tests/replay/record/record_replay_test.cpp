@@ -5,7 +5,8 @@
 //   a second recorder, SIGKILLed while the robot runs, is rewritten by `conbe-record --recover` into a
 //   complete file whose messages on each topic are a contiguous run of the first recorder's.
 // Then `conbe-replay --all` plays that recording back (1x) to a third recorder: every message of every
-// reliable volatile topic comes back byte for byte, in order; on latched (transient-local, keep-last 1)
+// reliable volatile topic comes back byte for byte, in order (but for what the recorder counted as
+// skipped: keep-last /diagnostics under load); on latched (transient-local, keep-last 1)
 // and best-effort topics what comes back is an ordered subset (their QoS may replace or lose samples).
 // Last, the robot recomputes the run: sim.yaml with `replay.recording:=` (the recorded camera inputs,
 // features/*, in lockstep) and `record:=true`: every emotion, behavior and joint target equals the
@@ -170,6 +171,18 @@ TEST(RecordReplay, Condition1RecordedWholeAndAKilledRecorderRecovered) {
   EXPECT_LT(k.scan.counted.message_count, r.scan.counted.message_count);
 }
 
+namespace {
+
+/// The samples a process's reader of `topic` never took, from its last log line ("received
+/// rt/diagnostics=N lost=L skipped=S"): gaps in its writers' sequence numbers.
+uint64_t skipped_by(const std::string& log, const std::string& topic) {
+  const std::regex counts("received rt" + topic + R"(=\d+ lost=\d+ skipped=(\d+))");
+  std::smatch m;
+  return std::regex_search(log, m, counts) ? std::stoull(m[1].str()) : 0;
+}
+
+}  // namespace
+
 TEST(RecordReplay, PlayingTheRecordingBackGivesItsMessagesAgain) {
   const fs::path out = fs::path(kBuild) / "recordings";
   const std::string full = (out / "condition1.mcap").string(), replayed = (out / "condition1_played.mcap").string();
@@ -203,15 +216,25 @@ TEST(RecordReplay, PlayingTheRecordingBackGivesItsMessagesAgain) {
       std::erase_if(after, [&](const auto& m) { return std::find(before.begin(), before.end(), m) == before.end(); });
     }
     const std::string& qos = ch.metadata.at("offered_qos_profiles");
-    if (qos.find("reliability: reliable") != std::string::npos && qos.find("durability: volatile") != std::string::npos) {
-      EXPECT_EQ(after, before) << ch.topic << ": " << after.size() << " of " << before.size() << " messages";
-      ++exact;
-    } else {
-      size_t j = 0;  // an ordered subsequence
+    auto expect_ordered_subset = [&] {
+      size_t j = 0;
       for (size_t i = 0; i < before.size() && j < after.size(); ++i)
         if (before[i] == after[j]) ++j;
       EXPECT_EQ(j, after.size()) << ch.topic << ": a played message is not in the recording, or out of order";
       EXPECT_GT(after.size(), 0u) << ch.topic;
+    };
+    if (qos.find("reliability: reliable") != std::string::npos && qos.find("durability: volatile") != std::string::npos) {
+      // Keep-last 10 (/diagnostics) replaces a sample a recorder descheduled under load has not taken
+      // yet: allowed only as the recorder counted it (a gap in the player's sequence numbers).
+      if (const uint64_t skipped = skipped_by(recorder.output(), ch.topic); skipped > 0) {
+        expect_ordered_subset();
+        EXPECT_EQ(after.size() + skipped, before.size()) << ch.topic << ": lost more than the recorder counted";
+      } else {
+        EXPECT_EQ(after, before) << ch.topic << ": " << after.size() << " of " << before.size() << " messages";
+      }
+      ++exact;
+    } else {
+      expect_ordered_subset();
     }
   }
   EXPECT_GE(exact, 6u);  // features, dopamine, motivation, factors, ... are reliable and volatile
