@@ -615,15 +615,25 @@ void NodeImpl::report_changed_pairs() {
 /// until the reliable ones acknowledged it, before the participant goes. At most
 /// kFinalDiagnosticsWait, and a quarter of the stop grace (the forced exit comes later).
 void NodeImpl::publish_final_diagnostics() {
-  if (!diagnostics_) return;
-  constexpr std::chrono::milliseconds kFinalDiagnosticsWait{1000};
-  const auto deadline = std::chrono::steady_clock::now() + std::min(kFinalDiagnosticsWait, stop_grace_ / 4);
-  const std::string topic = Node::dds_topic_name("/diagnostics");
-  while (diagnostics_->matched() < graph_.readers_of(topic) && std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  publish_diagnostics(true);
-  if (!diagnostics_->wait_for_acknowledgments(deadline - std::chrono::steady_clock::now()))
-    log_.debug("the final diagnostics were not acknowledged by every subscriber in time");
+  constexpr std::chrono::milliseconds kFinalWait{1000};
+  const auto deadline = std::chrono::steady_clock::now() + std::min(kFinalWait, stop_grace_ / 4);
+  if (diagnostics_) {
+    const std::string topic = Node::dds_topic_name("/diagnostics");
+    while (diagnostics_->matched() < graph_.readers_of(topic) && std::chrono::steady_clock::now() < deadline)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    publish_diagnostics(true);
+  }
+  // A reliable writer deleted before a descheduled reader took its last samples loses them, with no
+  // gap for the reader to count: `conbe-replay --all`'s last /diagnostics message was once missing
+  // from what a recorder under load got.
+  std::vector<std::shared_ptr<WriterImpl>> writers;
+  {
+    std::lock_guard lock(mutex_);
+    writers = writers_;
+  }
+  for (const auto& w : writers)
+    if (!w->wait_for_acknowledgments(deadline - std::chrono::steady_clock::now()))
+      log_.debug("the last samples of ", w->topic(), " were not acknowledged by every subscriber in time");
 }
 
 }  // namespace conbe::rt::detail

@@ -101,6 +101,8 @@ class NodeImpl {
   /// change when this component's pairs on its host changed or its heartbeat has a new reader,
   /// instead of up to a second later (a gating component waits for it).
   void report_changed_pairs();
+  /// The final status, and every writer's last samples acknowledged by its reliable readers
+  /// (bounded: a second, or a quarter of the stop grace).
   void publish_final_diagnostics();
   [[noreturn]] void force_exit();
 

@@ -230,7 +230,9 @@ TEST(RecordReplay, PlayingTheRecordingBackGivesItsMessagesAgain) {
         expect_ordered_subset();
         EXPECT_EQ(after.size() + skipped, before.size()) << ch.topic << ": lost more than the recorder counted";
       } else {
-        EXPECT_EQ(after, before) << ch.topic << ": " << after.size() << " of " << before.size() << " messages";
+        const auto differ = std::mismatch(after.begin(), after.end(), before.begin(), before.end());
+        EXPECT_TRUE(after == before) << ch.topic << ": " << after.size() << " of " << before.size()
+                                     << " messages, the first difference at message " << (differ.first - after.begin());
       }
       ++exact;
     } else {
