@@ -8,6 +8,7 @@ add_library(conbe_vision STATIC
   src/feature_extractor.cpp
   src/features_json.cpp
   src/feeling_distance.cpp
+  src/reduced_decode.cpp
   src/vision_config_yaml.cpp)
 target_include_directories(conbe_vision PUBLIC include)
 target_include_directories(conbe_vision SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})

@@ -57,10 +57,11 @@ async function main() {
     });
     assert.equal(channel.schemaName, t.schema, topic);
   }
-  // Every topic of the graph is advertised, /diagnostics included, each with its schema.
-  const topics = new Set([...client.channels.values()].map((c) => c.topic));
+  // Every topic of the graph is advertised, /diagnostics included, each with its schema. Each as
+  // discovery shows its writer: a component's writers may come a moment apart (the channels above
+  // were there while /conbe/behavior, whose map was, was not yet, once in a full run).
   for (const t of ["/conbe/dopamine", "/conbe/motivation", "/conbe/behavior", "/conbe/joint_targets/arm", "/conbe/servo_states", "/diagnostics"])
-    assert.ok(topics.has(t), `${t} advertised (have ${[...topics].join(", ")})`);
+    await r.waitFor(`${t} advertised`, () => [...client.channels.values()].some((c) => c.topic === t), 60000);
   for (const c of client.channels.values()) assert.ok(c.schema.length > 0 && c.schemaEncoding === "ros2msg", c.topic);
 
   // The Foxglove layout (bringup/foxglove/conbe.json): every panel the tree places is configured, and

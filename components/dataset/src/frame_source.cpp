@@ -1,5 +1,6 @@
 #include "conbe/dataset/frame_source.hpp"
 
+#include <opencv2/imgcodecs.hpp>
 
 #include <cstdio>
 #include <filesystem>
@@ -31,8 +32,10 @@ const char* to_string(FrameStatus status) {
   return "?";
 }
 
-FrameSource::FrameSource(const Manifest& manifest, const CameraStream& stream, int64_t max_pixels)
-    : stream_(stream), path_(manifest.path_of(stream.source)), max_pixels_(max_pixels) {
+FrameSource::FrameSource(const Manifest& manifest, const CameraStream& stream, int64_t max_pixels,
+                         conbe::vision::FrameDecode decode, conbe::vision::ImageSize working)
+    : stream_(stream), path_(manifest.path_of(stream.source)), max_pixels_(max_pixels), decode_(decode), working_(working) {
+  if (decode_ == conbe::vision::FrameDecode::Reduced) decoding_ = "JPEG files reduced, others in full";
   if (stream_.kind() == SourceKind::ImageSequence) {
     // The pattern must hold exactly one integer conversion such as %05d.
     const auto first = path_.find('%');
@@ -67,6 +70,37 @@ void FrameSource::open() {
   if (w > 0 && h > 0 && w * h > max_pixels_)
     throw std::runtime_error("camera '" + stream_.name + "': video '" + path_ + "' has " + std::to_string(w) + "x" +
                              std::to_string(h) + " pixel frames, above the limit of " + std::to_string(max_pixels_));
+  video_denominator_ = 1;
+  if (decode_ != conbe::vision::FrameDecode::Reduced) return;
+  const int denominator = conbe::vision::jpeg_scale_denominator({w, h}, working_);
+  const auto fourcc = static_cast<uint32_t>(capture_.get(cv::CAP_PROP_FOURCC));
+  const std::string codec{static_cast<char>(fourcc & 0xFF), static_cast<char>((fourcc >> 8) & 0xFF),
+                          static_cast<char>((fourcc >> 16) & 0xFF), static_cast<char>((fourcc >> 24) & 0xFF)};
+  if (denominator == 1) {
+    decoding_ = "in full (" + std::to_string(w) + "x" + std::to_string(h) + " is no more than twice the working size)";
+  } else if (codec != "MJPG") {
+    decoding_ = "in full (a reduced decode needs MJPEG; the video is " + codec + ")";
+  } else if (!capture_.set(cv::CAP_PROP_FORMAT, -1)) {  // the packets themselves: each a JPEG
+    decoding_ = "in full (this OpenCV gives no raw MJPEG packets)";
+  } else {
+    video_denominator_ = denominator;
+    decoding_ = "at 1/" + std::to_string(denominator) + " (MJPEG)";
+  }
+}
+
+FrameStatus FrameSource::read_video_frame(cv::Mat& bgr, uint64_t seq, int& denominator) {
+  denominator = video_denominator_;
+  cv::Mat& into = video_denominator_ > 1 ? packet_ : bgr;
+  if (!capture_.read(into) || into.empty()) {
+    if (stream_.frames < 0) return FrameStatus::End;
+    last_problem_ = path_ + ": frame " + std::to_string(seq) + " does not decode";
+    return FrameStatus::Missing;  // the video is shorter than the manifest says
+  }
+  if (video_denominator_ == 1) return FrameStatus::Ok;
+  bgr = cv::imdecode(packet_, conbe::vision::color_decode_flag(video_denominator_));
+  if (!bgr.empty()) return FrameStatus::Ok;
+  last_problem_ = path_ + ": frame " + std::to_string(seq) + " is no JPEG that decodes";
+  return FrameStatus::Corrupt;
 }
 
 void FrameSource::rewind() { open(); }
@@ -77,6 +111,7 @@ FrameStatus FrameSource::next(cv::Mat& bgr, uint64_t& seq) {
   FrameStatus status = FrameStatus::Ok;
   last_problem_.clear();
   std::string where = path_;
+  int denominator = 1;
   if (stream_.kind() == SourceKind::ImageSequence) {
     const std::string file = sequence_file(path_, seq);
     where = file;
@@ -85,28 +120,29 @@ FrameStatus FrameSource::next(cv::Mat& bgr, uint64_t& seq) {
       status = FrameStatus::Missing;
       last_problem_ = file + ": no such file";
     } else {
-      conbe::vision::BoundedImage image = conbe::vision::read_bounded_image(file, max_pixels_);
+      const bool reduced = decode_ == conbe::vision::FrameDecode::Reduced;
+      conbe::vision::BoundedImage image =
+          conbe::vision::read_bounded_image(file, max_pixels_, reduced ? std::optional(working_) : std::nullopt);
       bgr = std::move(image.bgr);
+      denominator = image.scale_denominator;
       if (image.status != conbe::vision::ImageReadStatus::Ok) {
         status = FrameStatus::Corrupt;
         last_problem_ = file + ": " + image.problem;
       }
     }
   } else {
-    if (!capture_.read(bgr) || bgr.empty()) {
-      if (stream_.frames < 0) return FrameStatus::End;
-      status = FrameStatus::Missing;  // the video is shorter than the manifest says
-      last_problem_ = path_ + ": frame " + std::to_string(seq) + " does not decode";
-    }
+    status = read_video_frame(bgr, seq, denominator);
+    if (status == FrameStatus::End) return status;
   }
   if (status == FrameStatus::Ok && bgr.type() != CV_8UC3) {
     status = FrameStatus::Corrupt;
     last_problem_ = where + ": not an 8-bit colour image";
   }
-  if (status == FrameStatus::Ok && stream_.width_px > 0 &&
-      (bgr.cols != stream_.width_px || bgr.rows != stream_.height_px)) {
+  const auto expected = conbe::vision::scaled_size({stream_.width_px, stream_.height_px}, denominator);
+  if (status == FrameStatus::Ok && stream_.width_px > 0 && (bgr.cols != expected.width_px || bgr.rows != expected.height_px)) {
     status = FrameStatus::Corrupt;
-    last_problem_ = where + ": " + std::to_string(bgr.cols) + "x" + std::to_string(bgr.rows) + " pixels, the manifest says " +
+    last_problem_ = where + ": " + std::to_string(bgr.cols) + "x" + std::to_string(bgr.rows) + " pixels" +
+                    (denominator > 1 ? " at 1/" + std::to_string(denominator) : std::string()) + ", the manifest says " +
                     std::to_string(stream_.width_px) + "x" + std::to_string(stream_.height_px);
   }
   ++next_seq_;

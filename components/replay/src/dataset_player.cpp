@@ -8,7 +8,8 @@ namespace conbe::replay {
 using conbe::dataset::FrameStatus;
 
 DatasetPlayer::DatasetPlayer(const conbe::dataset::Manifest& manifest, const std::vector<std::string>& cameras,
-                             const conbe::vision::VisionConfig& vision, bool loop, int64_t max_pixels)
+                             const conbe::vision::VisionConfig& vision, bool loop, int64_t max_pixels,
+                             conbe::vision::FrameDecode decode)
     : loop_(loop) {
   for (const auto& name : cameras) {
     const bool known = std::any_of(manifest.cameras.begin(), manifest.cameras.end(), [&](const auto& c) { return c.name == name; });
@@ -17,7 +18,8 @@ DatasetPlayer::DatasetPlayer(const conbe::dataset::Manifest& manifest, const std
   for (const auto& c : manifest.cameras) {
     if (!cameras.empty() && std::find(cameras.begin(), cameras.end(), c.name) == cameras.end()) continue;
     Stream s;
-    s.source = std::make_unique<conbe::dataset::FrameSource>(manifest, c, max_pixels);
+    s.source = std::make_unique<conbe::dataset::FrameSource>(manifest, c, max_pixels, decode,
+                                                             conbe::vision::ImageSize{vision.width_px, vision.height_px});
     s.processor = std::make_unique<conbe::vision::CameraFrameProcessor>(c.name, c.frame_id, vision);
     streams_.push_back(std::move(s));
     if (frames_per_pass_ >= 0) frames_per_pass_ = c.frames >= 0 ? frames_per_pass_ + c.frames : -1;

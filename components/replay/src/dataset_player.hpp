@@ -33,7 +33,8 @@ class DatasetPlayer {
   /// std::runtime_error on an unreadable source, a camera not in the dataset, or an empty dataset.
   DatasetPlayer(const conbe::dataset::Manifest& manifest, const std::vector<std::string>& cameras,
                 const conbe::vision::VisionConfig& vision, bool loop,
-                int64_t max_pixels = conbe::vision::kDefaultMaxImagePixels);
+                int64_t max_pixels = conbe::vision::kDefaultMaxImagePixels,
+                conbe::vision::FrameDecode decode = conbe::vision::FrameDecode::Full);
 
   /// The stamp of the next frame, nullopt at the end.
   [[nodiscard]] std::optional<int64_t> peek_stamp_ns();
@@ -44,6 +45,8 @@ class DatasetPlayer {
 
   [[nodiscard]] std::size_t camera_count() const { return streams_.size(); }
   [[nodiscard]] const conbe::dataset::CameraStream& camera(std::size_t i) const { return streams_[i].source->stream(); }
+  /// How camera i's frames decode (conbe::dataset::FrameSource::decoding).
+  [[nodiscard]] const std::string& decoding(std::size_t i) const { return streams_[i].source->decoding(); }
   /// The camera frame (BGR) of the last frame next() returned for `camera`, until the next call to
   /// peek_stamp_ns() or next() (which read ahead into it).
   [[nodiscard]] const cv::Mat& image(std::size_t camera) const { return streams_[camera].image; }

@@ -420,6 +420,10 @@ int main(int argc, char** argv) {
       .integer("image_width", 160, 16, 1920, "px", "monitoring image width")
       .integer("image_height", 120, 16, 1080, "px", "monitoring image height")
       .integer("image_every", 1, 1, 1000, "frames", "publish the monitoring image of every Nth frame of a camera (3: 10 of 30 fps)")
+      .choice("decode", "full", {"full", "reduced"},
+              "full: each frame decoded whole, then resized bicubically (the thesis's path); reduced: JPEG frames "
+              "decoded at 1/2, 1/4 or 1/8, the least still the working size (faster, features differ slightly; "
+              "docs/performance.md)")
       .integer("max_image_pixels", conbe::vision::kDefaultMaxImagePixels, 1, int64_t{1} << 31, "px",
                "a frame whose file announces more pixels is corrupt and not decoded");
   std::string position_file;  // removed after a clean end: only a crash leaves it for the restart
@@ -482,8 +486,11 @@ int main(int argc, char** argv) {
       const auto manifest = conbe::dataset::load_manifest(p.resolve_path(p.get_string("dataset")));
       const std::string vision_file = p.get_string("vision_config");
       const auto vision = conbe::vision::load_vision_config_file(vision_file.empty() ? "" : p.resolve_path(vision_file));
-      r->player = std::make_unique<conbe::replay::DatasetPlayer>(manifest, p.get_strings("cameras"), vision, p.get_bool("loop"),
-                                                                 p.get_int("max_image_pixels"));
+      r->player = std::make_unique<conbe::replay::DatasetPlayer>(
+          manifest, p.get_strings("cameras"), vision, p.get_bool("loop"), p.get_int("max_image_pixels"),
+          conbe::vision::parse_frame_decode(p.get_string("decode")).value());  // a choice, checked at load
+      for (std::size_t i = 0; i < r->player->camera_count(); ++i)
+        node.log().info("camera ", r->player->camera(i).name, ": frames decoded ", r->player->decoding(i));
       r->dataset_name = "'" + manifest.name + "' (" + manifest.folder + ")";
       if (const std::string f = p.get_string("state_file"); !f.empty()) {
         r->position_file = p.resolve_path(f);

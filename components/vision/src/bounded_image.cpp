@@ -1,5 +1,7 @@
 #include "conbe/vision/bounded_image.hpp"
 
+#include "conbe/vision/reduced_decode.hpp"
+
 #include <opencv2/imgcodecs.hpp>
 
 #include <array>
@@ -67,6 +69,11 @@ std::optional<ImageSize> pnm_size(std::ifstream& in) {
   return ImageSize{v[0], v[1]};
 }
 
+bool is_jpeg(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return in.get() == 0xFF && in.get() == 0xD8;
+}
+
 }  // namespace
 
 std::optional<ImageSize> read_image_size(const std::string& path) {
@@ -88,7 +95,7 @@ std::optional<ImageSize> read_image_size(const std::string& path) {
   return std::nullopt;
 }
 
-BoundedImage read_bounded_image(const std::string& path, int64_t max_pixels) {
+BoundedImage read_bounded_image(const std::string& path, int64_t max_pixels, std::optional<ImageSize> working) {
   BoundedImage out;
   out.size = read_image_size(path);
   auto too_large = [&](const ImageSize& s) {
@@ -100,7 +107,8 @@ BoundedImage read_bounded_image(const std::string& path, int64_t max_pixels) {
     return true;
   };
   if (out.size && too_large(*out.size)) return out;
-  out.bgr = cv::imread(path, cv::IMREAD_COLOR);
+  if (working && out.size && is_jpeg(path)) out.scale_denominator = jpeg_scale_denominator(*out.size, *working);
+  out.bgr = cv::imread(path, color_decode_flag(out.scale_denominator));
   if (out.bgr.empty()) {
     out.status = ImageReadStatus::Unreadable;
     out.problem = "does not decode as an image";

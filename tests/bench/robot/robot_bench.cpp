@@ -1,6 +1,7 @@
 // conbe-bench-robot: the whole robot on the embedded default (bringup/sim.yaml), measured.
-//   conbe-bench-robot [DATASET] [--secure]   (default: build/datasets/condition1)
+//   conbe-bench-robot [DATASET] [--secure] [--decode reduced]   (default: build/datasets/condition1)
 //   --secure: the same, secured (conbe-launch secure:=true: DDS Security, issue 17; docs/security.md)
+//   --decode reduced: replay decodes the cameras' JPEG frames at the working size (replay.decode)
 // 1. Real time, 30 fps, both cameras: frame -> goal-on-the-bus latency p50/p99 (each frame counted
 //    once, at the first SYNC_WRITE carrying a goal derived from it; the bus wire time is excluded
 //    and reported apart), CPU of all processes together, their total RSS and PSS, and the time from
@@ -177,8 +178,14 @@ int main(int argc, char** argv) {
   cli.app().add_option("dataset", dataset, "dataset folder (default: the bundled condition1)")->check(CLI::ExistingDirectory);
   bool secure = false;
   cli.app().add_flag("--secure", secure, "both runs secured (conbe-launch secure:=true)");
+  std::string decode = "full";
+  cli.app()
+      .add_option("--decode", decode, "replay.decode: full (the thesis's path) or reduced (JPEG at the working size)")
+      ->check(CLI::IsMember({"full", "reduced"}));
   if (const auto exit_code = cli.parse(argc, argv)) return *exit_code;
-  const std::vector<std::string> launch_args = secure ? std::vector<std::string>{"secure:=true"} : std::vector<std::string>{};
+  std::vector<std::string> launch_args;
+  if (secure) launch_args.push_back("secure:=true");
+  if (decode != "full") launch_args.push_back("replay.decode:=" + decode);
   const std::string launch_file = std::string(CONBE_SOURCE_DIR) + "/bringup/sim.yaml";
   conbe::testing::TempDir dir;
   setenv("ROS_DOMAIN_ID", std::to_string(conbe::testing::unique_domain_id()).c_str(), 1);

@@ -1,5 +1,6 @@
 # The thesis's Experiment II and Verifications I, II on generated datasets, the whole chain as real
-# processes in lockstep (conbe-report). They skip when an executable of the chain is not built.
+# processes in lockstep (conbe-report), and replay.decode:=reduced against them. They skip when an
+# executable of the chain is not built.
 # conbe_replay_chain: runs conbe-dataset and conbe-report with a cache (also used by tests/replay/scenarios).
 add_library(conbe_replay_chain STATIC chain_run.cpp)
 target_include_directories(conbe_replay_chain PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -12,7 +13,7 @@ if(TARGET datasets)
 endif()
 
 conbe_add_gtest(expression_replay_tests
-  SOURCES experiment_two_test.cpp verification_test.cpp
+  SOURCES experiment_two_test.cpp verification_test.cpp reduced_decode_test.cpp
   LIBS conbe_replay_chain
   LABELS replay)
 # Building the tests builds the chain and the bundled datasets they run on.

@@ -82,16 +82,23 @@ namespace {
 
 std::optional<std::vector<report::TimelineRow>> timeline_of(const fs::path& dataset, const std::string& run_name,
                                                             const std::string& mode, fs::file_time_type newest,
-                                                            std::string& error) {
-  const fs::path out = cache_dir() / (run_name + "_" + mode);
+                                                            std::string& error,
+                                                            const std::vector<std::string>& replay_overrides = {}) {
+  std::string variant;  // one cached run per set of overrides
+  for (const auto& o : replay_overrides) variant += "_" + o.substr(0, o.find(':')) + "-" + o.substr(o.find('=') + 1);
+  const fs::path out = cache_dir() / (run_name + "_" + mode + variant);
   const fs::path csv = out / "timeline.csv";
   if (!fresh(csv, newest) || fs::last_write_time(csv) < fs::last_write_time(dataset / "manifest.yaml")) {
     fs::remove_all(out);
-    if (!run({testing::bin("conbe-report"), "--params", std::string(CONBE_SOURCE_DIR) + "/bringup/config/report.yaml",
-              "dataset:=" + dataset.string(), "output_dir:=" + out.string(), "mode:=" + mode},
-             std::chrono::seconds(600), error)) {
-      return std::nullopt;
+    std::vector<std::string> argv{testing::bin("conbe-report"), "--params",
+                                  std::string(CONBE_SOURCE_DIR) + "/bringup/config/report.yaml",
+                                  "dataset:=" + dataset.string(), "output_dir:=" + out.string(), "mode:=" + mode};
+    if (!replay_overrides.empty()) {
+      std::string list = "replay_overrides:=[";
+      for (const auto& o : replay_overrides) list += (list.back() == '[' ? "" : ", ") + o;
+      argv.push_back(list + "]");
     }
+    if (!run(argv, std::chrono::seconds(600), error)) return std::nullopt;
   }
   std::ifstream in(csv);
   return report::read_timeline_csv(in, csv.string());
@@ -138,7 +145,8 @@ std::optional<std::vector<report::TimelineRow>> dataset_timeline(const std::stri
   return timeline_of(dataset, name, mode, newest_input(), error);
 }
 
-std::optional<std::vector<report::TimelineRow>> chain_timeline(int condition, const std::string& mode, std::string& error) {
+std::optional<std::vector<report::TimelineRow>> chain_timeline(int condition, const std::string& mode, std::string& error,
+                                                               const std::vector<std::string>& replay_overrides) {
   fs::create_directories(cache_dir());
   FileLock lock(cache_dir() / "lock");
   const auto newest = newest_input();
@@ -154,7 +162,7 @@ std::optional<std::vector<report::TimelineRow>> chain_timeline(int condition, co
                       error)) {
     return std::nullopt;
   }
-  return timeline_of(dataset, "condition" + std::to_string(condition), mode, newest, error);
+  return timeline_of(dataset, "condition" + std::to_string(condition), mode, newest, error, replay_overrides);
 }
 
 }  // namespace conbe::replay_tests

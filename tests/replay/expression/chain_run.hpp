@@ -15,10 +15,10 @@ namespace conbe::replay_tests {
 /// Whether every executable of the chain is built (else the tests skip).
 [[nodiscard]] bool chain_built();
 
-/// The timeline of `condition` (1 or 2) in `mode` ("markov" or "direct"); nullopt with a message in
-/// `error` when the run failed.
-[[nodiscard]] std::optional<std::vector<report::TimelineRow>> chain_timeline(int condition, const std::string& mode,
-                                                                             std::string& error);
+/// The timeline of `condition` (1 or 2) in `mode` ("markov" or "direct"), with conbe-replay's
+/// `replay_overrides` (name:=value); nullopt with a message in `error` when the run failed.
+[[nodiscard]] std::optional<std::vector<report::TimelineRow>> chain_timeline(
+    int condition, const std::string& mode, std::string& error, const std::vector<std::string>& replay_overrides = {});
 
 /// The dataset `name` that `conbe-dataset --out DIR <dataset_args>` writes (cached, redone when the
 /// generator or the arguments change); empty with a message in `error` when it failed.

@@ -1,5 +1,5 @@
 // The dataset format and generator: determinism, stamps, manifest errors, missing/corrupt frames,
-// unreadable videos, and MJPG round trips against the ground truth.
+// unreadable videos, and MJPG round trips against the ground truth, decoded in full or reduced.
 
 #include "conbe/dataset/frame_source.hpp"
 #include "conbe/dataset/generator.hpp"
@@ -8,9 +8,11 @@
 #include "conbe/testing/temp_dir.hpp"
 #include "conbe/vision/bounded_image.hpp"
 #include "conbe/vision/feature_extractor.hpp"
+#include "conbe/vision/reduced_decode.hpp"
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <filesystem>
 #include <fstream>
@@ -202,6 +204,90 @@ TEST(FrameSource, MjpgRoundTripKeepsTheTruth) {
     ++frames;
   }
   EXPECT_EQ(frames, 90);
+}
+
+using conbe::vision::FrameDecode;
+using conbe::vision::ImageSize;
+
+TEST(ReducedDecode, TheSmallestScaleThatIsStillTheWorkingSize) {
+  using conbe::vision::jpeg_scale_denominator;
+  EXPECT_EQ(jpeg_scale_denominator({640, 480}, {80, 60}), 8);
+  EXPECT_EQ(jpeg_scale_denominator({640, 480}, {81, 60}), 4);
+  EXPECT_EQ(jpeg_scale_denominator({640, 480}, {80, 61}), 4);
+  EXPECT_EQ(jpeg_scale_denominator({320, 240}, {80, 60}), 4);
+  EXPECT_EQ(jpeg_scale_denominator({159, 119}, {80, 60}), 2);  // 80x60, rounded up
+  EXPECT_EQ(jpeg_scale_denominator({158, 118}, {80, 60}), 1);
+  EXPECT_EQ(jpeg_scale_denominator({160, 120}, {80, 60}), 2);
+  const ImageSize odd = conbe::vision::scaled_size({641, 479}, 8);  // libjpeg rounds up
+  EXPECT_EQ(odd.width_px, 81);
+  EXPECT_EQ(odd.height_px, 60);
+  EXPECT_THROW((void)conbe::vision::color_decode_flag(3), std::invalid_argument);
+  EXPECT_EQ(conbe::vision::parse_frame_decode("reduced"), FrameDecode::Reduced);
+  EXPECT_EQ(conbe::vision::parse_frame_decode("full"), FrameDecode::Full);
+  EXPECT_FALSE(conbe::vision::parse_frame_decode("fast"));
+}
+
+TEST(BoundedImage, AJpegDecodesReducedToTheWorkingSizeAndAPngInFull) {
+  conbe::testing::TempDir dir;
+  cv::Mat img(48, 64, CV_8UC3, cv::Scalar(10, 200, 30));
+  cv::rectangle(img, cv::Rect(0, 0, 32, 48), cv::Scalar(250, 20, 20), cv::FILLED);
+  for (const char* ext : {".jpg", ".png"}) ASSERT_TRUE(cv::imwrite(dir.file(std::string("img") + ext), img));
+  const auto jpg = conbe::vision::read_bounded_image(dir.file("img.jpg"), 64 * 48, ImageSize{8, 6});
+  ASSERT_EQ(jpg.status, conbe::vision::ImageReadStatus::Ok) << jpg.problem;
+  EXPECT_EQ(jpg.scale_denominator, 8);
+  EXPECT_EQ(jpg.bgr.size(), cv::Size(8, 6));
+  // Each pixel of the 1/8 decode is its 8x8 block: the left half blue, the right half green.
+  EXPECT_GT(jpg.bgr.at<cv::Vec3b>(3, 1)[0], 200);
+  EXPECT_GT(jpg.bgr.at<cv::Vec3b>(3, 6)[1], 170);
+  const auto png = conbe::vision::read_bounded_image(dir.file("img.png"), 64 * 48, ImageSize{8, 6});
+  ASSERT_EQ(png.status, conbe::vision::ImageReadStatus::Ok) << png.problem;
+  EXPECT_EQ(png.scale_denominator, 1);
+  EXPECT_EQ(png.bgr.size(), cv::Size(64, 48));
+  // The pixel limit is the file's, not the reduced image's.
+  EXPECT_EQ(conbe::vision::read_bounded_image(dir.file("img.jpg"), 64 * 48 - 1, ImageSize{8, 6}).status,
+            conbe::vision::ImageReadStatus::TooLarge);
+}
+
+TEST(FrameSource, AReducedDecodeOfAnMjpegVideoIsTheWorkingSizeAndKeepsTheTruth) {
+  conbe::testing::TempDir dir;
+  const std::string ds = dir.file("ds");
+  ASSERT_EQ(generate_dataset(short_scenario(1, 3.0), ds, "t", FrameFormat::Avi), 90);
+  const Manifest m = load_manifest(ds);
+  const auto truth = read_truth_csv(m.path_of(m.ground_truth));
+  FrameSource src(m, m.cameras[1], conbe::vision::kDefaultMaxImagePixels, FrameDecode::Reduced, {80, 60});
+  EXPECT_EQ(src.decoding(), "at 1/8 (MJPEG)");
+  conbe::vision::FeatureExtractor fx;
+  cv::Mat img;
+  uint64_t seq = 0;
+  int frames = 0;
+  while (src.next(img, seq) == FrameStatus::Ok) {
+    ASSERT_EQ(img.size(), cv::Size(80, 60)) << seq;
+    const auto f = fx.process(img);
+    EXPECT_NEAR(f.of(conbe::ColorClass::Green).ratio, truth[2 * seq + 1].classes[2].ratio, 0.02) << seq;
+    ++frames;
+  }
+  EXPECT_EQ(frames, 90);
+  src.rewind();  // the raw packets again after a rewind (a loop)
+  ASSERT_EQ(src.next(img, seq), FrameStatus::Ok);
+  EXPECT_EQ(seq, 0u);
+  EXPECT_EQ(img.size(), cv::Size(80, 60));
+  // A working size above half the frame's: nothing to gain, decoded in full.
+  FrameSource whole(m, m.cameras[1], conbe::vision::kDefaultMaxImagePixels, FrameDecode::Reduced, {321, 240});
+  EXPECT_EQ(whole.next(img, seq), FrameStatus::Ok);
+  EXPECT_EQ(img.size(), cv::Size(640, 480));
+  EXPECT_NE(whole.decoding().find("in full"), std::string::npos) << whole.decoding();
+}
+
+TEST(FrameSource, AReducedDecodeOfAPngSequenceIsInFull) {
+  conbe::testing::TempDir dir;
+  const std::string ds = dir.file("ds");
+  ASSERT_EQ(generate_dataset(short_scenario(1, 2.0 / 30.0), ds, "t", FrameFormat::Png), 2);
+  const Manifest m = load_manifest(ds);
+  FrameSource src(m, m.cameras[1], conbe::vision::kDefaultMaxImagePixels, FrameDecode::Reduced, {80, 60});
+  cv::Mat img;
+  uint64_t seq = 0;
+  ASSERT_EQ(src.next(img, seq), FrameStatus::Ok) << src.last_problem();
+  EXPECT_EQ(img.size(), cv::Size(640, 480));
 }
 
 }  // namespace

@@ -30,9 +30,13 @@ struct BoundedImage {
   cv::Mat bgr;                     // 8-bit BGR when Ok
   std::optional<ImageSize> size;   // from the header, when known
   std::string problem;             // a readable reason when not Ok
+  int scale_denominator = 1;       // a JPEG decoded at 1/2, 1/4 or 1/8 (reduced_decode.hpp)
 };
 
-/// Decodes `path` as 8-bit BGR unless its header announces more than `max_pixels` pixels.
-[[nodiscard]] BoundedImage read_bounded_image(const std::string& path, int64_t max_pixels = kDefaultMaxImagePixels);
+/// Decodes `path` as 8-bit BGR unless its header announces more than `max_pixels` pixels. A JPEG
+/// whose header is read decodes at the smallest size still at least `working` (reduced_decode.hpp)
+/// when one is given; every other file in full.
+[[nodiscard]] BoundedImage read_bounded_image(const std::string& path, int64_t max_pixels = kDefaultMaxImagePixels,
+                                              std::optional<ImageSize> working = std::nullopt);
 
 }  // namespace conbe::vision
