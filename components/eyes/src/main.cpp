@@ -17,8 +17,9 @@
 #include "conbe/vocabulary/behavior.hpp"
 #include "conbe/vocabulary/emotion.hpp"
 
-#include <opencv2/highgui.hpp>
-#include <opencv2/imgcodecs.hpp>
+#include "eye_gui_module.hpp"
+
+#include <opencv2/core.hpp>
 
 #include <chrono>
 #include <cstdlib>
@@ -84,6 +85,7 @@ struct EyesProcess {
   std::string snapshot_dir;
   std::optional<unsigned> last_expressed;
   bool dirty = true;  // an input changed the state since the last render
+  std::unique_ptr<ce::EyeGui> gui = nullptr;  // only with windows or snapshots (eye_gui.hpp)
 
   void snapshot_if_changed(const EmotionState& m) {
     if (snapshot_dir.empty() || last_expressed == m.expressed()) return;
@@ -91,7 +93,7 @@ struct EyesProcess {
     const auto emotion = conbe::emotion_from_index(m.expressed());
     const std::string name = emotion ? std::string(conbe::label(*emotion)) : "unknown";
     const std::string file = snapshot_dir + "/eyes_" + std::to_string(m.frame().seq()) + "_" + name + ".png";
-    if (!cv::imwrite(file, pair)) throw std::runtime_error("cannot write " + file);
+    if (!gui->write_image(file, pair)) throw std::runtime_error("cannot write " + file);
   }
 
   void mark(const builtin_interfaces::msg::Time& t) {
@@ -121,8 +123,8 @@ struct EyesProcess {
 
   void show() {
     if (!display) return;
-    for (const auto& w : windows) cv::imshow(w.name, w.eye == "left" ? left : w.eye == "right" ? right : pair);
-    cv::waitKey(1);
+    for (const auto& w : windows) gui->show(w.name, w.eye == "left" ? left : w.eye == "right" ? right : pair);
+    gui->refresh();
   }
 };
 
@@ -164,6 +166,7 @@ int main(int argc, char** argv) {
         read_windows(pr.get_section("windows")), pr.get_bool("display"), {}, {}, {}, {}, 0,
         pr.resolve_path(pr.get_string("snapshot_dir")), std::nullopt});
     if (!p->snapshot_dir.empty()) std::filesystem::create_directories(p->snapshot_dir);
+    if (p->display || !p->snapshot_dir.empty()) p->gui = ce::load_eye_gui();
     if (p->display) {
       const char* x = std::getenv("DISPLAY");
       const char* wayland = std::getenv("WAYLAND_DISPLAY");
@@ -174,13 +177,9 @@ int main(int argc, char** argv) {
       const auto nodes = section.is_null() ? std::vector<conbe::rt::ConfigNode>{} : section.elements();
       for (std::size_t i = 0; i < p->windows.size(); ++i) {
         const auto& w = p->windows[i];
-        cv::namedWindow(w.name, cv::WINDOW_AUTOSIZE | cv::WINDOW_GUI_NORMAL);
-        if (i < nodes.size()) {
-          cv::moveWindow(w.name, nodes[i].get_or<int>("x_px", 0), nodes[i].get_or<int>("y_px", 0));
-          if (nodes[i].get_or<bool>("fullscreen", false)) {
-            cv::setWindowProperty(w.name, cv::WND_PROP_FULLSCREEN, cv::WINDOW_FULLSCREEN);
-          }
-        }
+        const bool placed = i < nodes.size();
+        p->gui->open_window(w.name, placed ? nodes[i].get_or<int>("x_px", 0) : 0, placed ? nodes[i].get_or<int>("y_px", 0) : 0,
+                            placed && nodes[i].get_or<bool>("fullscreen", false));
         node.log().info("window '", w.name, "' open (", w.eye, ")");
       }
     }

@@ -175,3 +175,31 @@ TEST_F(Eyes, HeadlessPublishesTheImageWithoutADisplay) {
   ASSERT_TRUE(t.wait(30s, [&] { return images.size() >= 2; })) << eyes.output();  // at min_publish_hz
   EXPECT_EQ(eyes.stop(), 0) << eyes.output();
 }
+
+// snapshot_dir, headless: conbe-eyes loads its GUI module for the files only (no X server needed);
+// the expressed emotion published over DDS leaves eyes_<seq>_Happiness.png with both eyes in it.
+TEST_F(Eyes, HeadlessSnapshotsAreWrittenWhenTheEmotionChanges) {
+  conbe::testing::TempDir dir;
+  const std::string snapshots = dir.file("snapshots");
+  Process eyes({bin("conbe-eyes"), "--params", kConfig, "snapshot_dir:=" + snapshots}, {{"DISPLAY", ""}});
+  conbe::testing::TestNode t("eyes_snapshot_feeder");
+  auto emotion = t.node().publisher<conbe_msgs::msg::EmotionState>("emotion", conbe::rt::Qos::State);
+  t.start();
+  conbe_msgs::msg::EmotionState e;
+  e.frame().seq(7);
+  e.frame().header().stamp(conbe::rt::time_from_seconds(3.0));
+  e.expressed(2);
+  e.probabilities()[2] = 1.0;
+  emotion.publish(e);
+  const std::string file = snapshots + "/eyes_7_Happiness.png";
+  ASSERT_TRUE(conbe::testing::wait_until([&] { return std::filesystem::exists(file) && std::filesystem::file_size(file) > 0; }, 30s))
+      << eyes.output();
+  EXPECT_EQ(eyes.stop(), 0) << eyes.output();
+  std::ifstream png(file, std::ios::binary);
+  unsigned char header[24] = {};
+  png.read(reinterpret_cast<char*>(header), sizeof header);
+  EXPECT_EQ(header[1], 'P');  // \x89PNG, then IHDR: width and height, big-endian
+  const auto be32 = [&](int at) { return (header[at] << 24) | (header[at + 1] << 16) | (header[at + 2] << 8) | header[at + 3]; };
+  EXPECT_EQ(be32(16), 2 * 240) << "both eyes side by side";
+  EXPECT_EQ(be32(20), 240);
+}
