@@ -286,6 +286,20 @@ struct Replay {
   }
 };
 
+/// Real time and scaled, from a dataset: a turn of pump(), then the next one when the next frame is
+/// due (or 1 ms later while behind the schedule, kFramesPerTurn). A 1 ms poll woke replay a
+/// thousand times a second for the 60 frames it publishes.
+void pace(const std::shared_ptr<Replay>& r) {
+  r->pump();
+  if (r->finished_publishing || !r->node->ok()) return;
+  auto when = Clock::now() + std::chrono::milliseconds(1);
+  if (const auto stamp = r->player->peek_stamp_ns(); stamp && r->first_stamp_ns) {
+    const auto due = conbe::replay::due_time(r->start, *r->first_stamp_ns, *stamp, r->speed);
+    if (due > Clock::now()) when = due;
+  }
+  r->node->at(when, [r] { pace(r); });
+}
+
 template <class T>
 void subscribe_terminal(conbe::rt::Node& node, const std::string& topic, const std::shared_ptr<Replay>& r) {
   node.subscribe<T>(topic, conbe::rt::Qos::Pipeline, [r](const T& msg) {
@@ -594,7 +608,12 @@ int main(int argc, char** argv) {
     r->start = Clock::now();
     r->last_progress = r->start;
     node.set_status(conbe::rt::Health::Ok, "playing");
-    node.every(std::chrono::milliseconds(1), [r] { r->pump(); r->finish_if_done(); });
+    if (r->player && (r->mode == ReplayMode::Realtime || r->mode == ReplayMode::Scaled)) {
+      node.at(Clock::now(), [r] { pace(r); });
+      node.every(std::chrono::milliseconds(50), [r] { r->finish_if_done(); });  // the end's wait and its timeout
+    } else {
+      node.every(std::chrono::milliseconds(1), [r] { r->pump(); r->finish_if_done(); });
+    }
   }, options);
   // The end of the dataset or an orderly stop (SIGINT/SIGTERM): the next replay is a new stream.
   if (code == 0 && !position_file.empty()) {

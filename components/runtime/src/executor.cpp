@@ -44,6 +44,12 @@ void Executor::add_timer(std::chrono::nanoseconds period, std::function<void()> 
   cv_.notify_one();
 }
 
+void Executor::add_timer_at(std::chrono::steady_clock::time_point when, std::function<void()> cb) {
+  std::lock_guard lock(mutex_);
+  timers_.add_once(when, std::move(cb));
+  cv_.notify_one();
+}
+
 void Executor::stop(int exit_code) {
   {
     std::lock_guard lock(mutex_);

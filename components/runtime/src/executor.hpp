@@ -31,6 +31,8 @@ class Executor {
   /// The same, at `when` (the earliest of several such calls; then none is pending).
   void wake_at(std::chrono::steady_clock::time_point when);
   void add_timer(std::chrono::nanoseconds period, std::function<void()> cb);
+  /// `cb` once, at `when` (TimerSchedule::add_once).
+  void add_timer_at(std::chrono::steady_clock::time_point when, std::function<void()> cb);
   /// The first call's exit code wins.
   void stop(int exit_code);
   [[nodiscard]] bool stopped() const;

@@ -76,6 +76,10 @@ void Node::every(std::chrono::nanoseconds period, std::function<void()> callback
   impl_->executor_.add_timer(period, std::move(callback));
 }
 
+void Node::at(std::chrono::steady_clock::time_point when, std::function<void()> callback) {
+  impl_->executor_.add_timer_at(when, std::move(callback));
+}
+
 void Node::on_graph_change(std::function<void()> callback) { impl_->on_graph_change(std::move(callback)); }
 
 void Node::set_status(Health level, const std::string& message) { impl_->set_status(level, message); }

@@ -16,6 +16,9 @@ class TimerSchedule {
 
   /// A timer first due one period after `now`.
   void add(std::chrono::nanoseconds period, Clock::time_point now, std::function<void()> callback);
+  /// A callback due once, at `when`; dropped at the collect after the one that handed it out (its
+  /// callback has run by then).
+  void add_once(Clock::time_point when, std::function<void()> callback);
 
   /// Appends the callbacks of the timers due at `now` to `due`, in the order the timers were added,
   /// each at most once (a timer that fell more than a period behind skips the missed ticks instead
@@ -26,9 +29,10 @@ class TimerSchedule {
 
  private:
   struct Timer {
-    std::chrono::nanoseconds period;
+    std::chrono::nanoseconds period;  // zero: once
     Clock::time_point next_due;
     std::function<void()> callback;
+    bool spent = false;  // a one-shot handed out
   };
   std::list<Timer> timers_;  // stable addresses: collect_due hands out pointers to callbacks
 };

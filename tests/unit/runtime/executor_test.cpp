@@ -65,6 +65,26 @@ TEST(TimerSchedule, ATimerOnTimeKeepsItsPhase) {
   EXPECT_EQ(timers.collect_due(t0 + 13ms, t0 + 10s, due), t0 + 20ms);
 }
 
+TEST(TimerSchedule, AOneShotIsDueOnceAtItsTimeAndThenGone) {
+  TimerSchedule timers;
+  int fired = 0;
+  timers.add_once(t0 + 50ms, [&] { ++fired; });
+  timers.add(100ms, t0, [] {});
+  std::vector<std::function<void()>*> due;
+  EXPECT_EQ(timers.collect_due(t0 + 10ms, t0 + 10s, due), t0 + 50ms);  // it is the soonest wake
+  EXPECT_TRUE(due.empty());
+  EXPECT_EQ(timers.collect_due(t0 + 60ms, t0 + 10s, due), t0 + 100ms);
+  ASSERT_EQ(due.size(), 1u);
+  (*due[0])();  // handed out: still valid until the next collect
+  EXPECT_EQ(fired, 1);
+  due.clear();
+  EXPECT_EQ(timers.collect_due(t0 + 70ms, t0 + 10s, due), t0 + 100ms);
+  EXPECT_TRUE(due.empty());
+  due.clear();
+  EXPECT_EQ(timers.collect_due(t0 + 100ms, t0 + 10s, due), t0 + 200ms);
+  EXPECT_EQ(due.size(), 1u) << "only the periodic one";
+}
+
 TEST(TimerSchedule, WithoutTimersTheWakeIsTheLatestGiven) {
   TimerSchedule timers;
   std::vector<std::function<void()>*> due;
@@ -152,6 +172,20 @@ TEST(Executor, ATimerComesDueThroughNext) {
   std::vector<size_t> sources;
   std::vector<std::function<void()>*> due;
   ASSERT_TRUE(executor.next(sources, due));
+  ASSERT_EQ(due.size(), 1u);
+  (*due[0])();
+  EXPECT_EQ(fired, 1);
+}
+
+TEST(Executor, AOneShotTimerComesDueThroughNextNoSoonerThanAsked) {
+  Executor executor;
+  int fired = 0;
+  const auto when = Clock::now() + 20ms;
+  executor.add_timer_at(when, [&] { ++fired; });
+  std::vector<size_t> sources;
+  std::vector<std::function<void()>*> due;
+  ASSERT_TRUE(executor.next(sources, due));
+  EXPECT_GE(Clock::now(), when);
   ASSERT_EQ(due.size(), 1u);
   (*due[0])();
   EXPECT_EQ(fired, 1);

@@ -187,6 +187,9 @@ class Node {
   /// A wall-clock timer, run on the spin thread. For the camera, the hardware and tools only:
   /// pipeline components compute from their inputs' stamps.
   void every(std::chrono::nanoseconds period, std::function<void()> callback);
+  /// `callback` once, on the spin thread, at `when` (steady clock): a component that knows when its
+  /// next work is due sleeps until then instead of polling (replay's real-time pace).
+  void at(std::chrono::steady_clock::time_point when, std::function<void()> callback);
 
   /// Run on the spin thread after discovery's graph changed (an endpoint or participant came,
   /// went or matched): a recorder subscribes to a new topic there, before this component's next
