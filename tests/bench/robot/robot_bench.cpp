@@ -227,22 +227,18 @@ int main(int argc, char** argv) {
   // 2. Lockstep, as fast as the chain goes.
   const auto lock_start = std::chrono::steady_clock::now();
   Process lockstep = launch({"--run-dir", dir.file("lockstep"), "dataset:=" + dataset, "bridge.bind_port:=0",
-                             "replay.mode:=lockstep", "hw_dynamixel.latency_log:=" + dir.file("lockstep.csv")});
+                             "replay.mode:=lockstep"});
   const auto lock_code = lockstep.wait(300s);
   const std::string out = lockstep.output();
   const auto done = out.find("done: ");
   const long frames = done == std::string::npos ? 0 : std::atol(out.c_str() + done + 6);
   const double lock_total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - lock_start).count();
-  // The chain's own time: from the first to the last frame-derived goal on the bus.
-  const Latency lock_lat = read_latency(dir.file("lockstep.csv"));
-  int64_t last_write_ns = 0;
-  {
-    std::ifstream in(dir.file("lockstep.csv"));
-    std::string line;
-    std::getline(in, line);
-    while (std::getline(in, line)) last_write_ns = std::max<int64_t>(last_write_ns, std::stoll(line.substr(line.rfind(',') + 1)));
-  }
-  const double chain_s = static_cast<double>(last_write_ns - lock_lat.first_write_ns) * 1e-9;
+  // The chain's own time: from replay's first frame ("playing") to its "done:", logged once motion
+  // applied the last frame (the window drained). The first to the last frame-derived goal on the
+  // bus, measured before, left out the frames before the first goal and those after the last one
+  // that changed a goal: it gave 26x where the run took 13x.
+  const double chain_s =
+      static_cast<double>(logged_at_ns(out, "[replay] INFO  done: ") - logged_at_ns(out, "[replay] INFO  playing '")) * 1e-9;
 
   // 3. The anchor.
   Process anchor({bin("conbe-bench-pingpong"), "3000"});
