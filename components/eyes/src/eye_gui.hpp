@@ -7,6 +7,7 @@
 #include <opencv2/core.hpp>
 
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace conbe::eyes {
@@ -14,8 +15,8 @@ namespace conbe::eyes {
 class EyeGui {
  public:
   virtual ~EyeGui() = default;
-  /// A window at (x_px, y_px), full screen if asked.
-  virtual void open_window(const std::string& name, int x_px, int y_px, bool fullscreen) = 0;
+  /// A window, at `at_px` when given (else where the window manager puts it), full screen if asked.
+  virtual void open_window(const std::string& name, const std::optional<cv::Point>& at_px, bool fullscreen) = 0;
   virtual void show(const std::string& name, const cv::Mat& bgr) = 0;
   /// Lets the windows draw (and handle their events).
   virtual void refresh() = 0;

@@ -8,9 +8,9 @@ namespace {
 
 class HighguiEyeGui final : public conbe::eyes::EyeGui {
  public:
-  void open_window(const std::string& name, int x_px, int y_px, bool fullscreen) override {
+  void open_window(const std::string& name, const std::optional<cv::Point>& at_px, bool fullscreen) override {
     cv::namedWindow(name, cv::WINDOW_AUTOSIZE | cv::WINDOW_GUI_NORMAL);
-    cv::moveWindow(name, x_px, y_px);
+    if (at_px) cv::moveWindow(name, at_px->x, at_px->y);
     if (fullscreen) cv::setWindowProperty(name, cv::WND_PROP_FULLSCREEN, cv::WINDOW_FULLSCREEN);
   }
   void show(const std::string& name, const cv::Mat& bgr) override { cv::imshow(name, bgr); }

@@ -39,6 +39,8 @@ using conbe_msgs::msg::Features;
 struct Window {
   std::string name;
   std::string eye;  // left, right or pair
+  std::optional<cv::Point> at_px = std::nullopt;  // where the window manager puts it when not given
+  bool fullscreen = false;
 };
 
 std::vector<Window> read_windows(const conbe::rt::ConfigNode& section) {
@@ -46,7 +48,8 @@ std::vector<Window> read_windows(const conbe::rt::ConfigNode& section) {
   if (section.is_null()) return {{"conbe eyes", "pair"}};
   for (const auto& w : section.elements()) {
     w.expect_only({"name", "eye", "x_px", "y_px", "fullscreen"});
-    Window win{w.get<std::string>("name"), w.get_or<std::string>("eye", "pair")};
+    Window win{w.get<std::string>("name"), w.get_or<std::string>("eye", "pair"), std::nullopt, w.get_or<bool>("fullscreen", false)};
+    if (w.has("x_px") || w.has("y_px")) win.at_px = cv::Point(w.get_or<int>("x_px", 0), w.get_or<int>("y_px", 0));
     if (win.eye != "left" && win.eye != "right" && win.eye != "pair") w.fail("eye", "expected left, right or pair");
     out.push_back(win);
   }
@@ -173,13 +176,8 @@ int main(int argc, char** argv) {
       if ((x == nullptr || *x == '\0') && (wayland == nullptr || *wayland == '\0')) {
         throw conbe::rt::ConfigError("display: true needs a display, but $DISPLAY is empty (use display:=false for headless)");
       }
-      const auto section = pr.get_section("windows");
-      const auto nodes = section.is_null() ? std::vector<conbe::rt::ConfigNode>{} : section.elements();
-      for (std::size_t i = 0; i < p->windows.size(); ++i) {
-        const auto& w = p->windows[i];
-        const bool placed = i < nodes.size();
-        p->gui->open_window(w.name, placed ? nodes[i].get_or<int>("x_px", 0) : 0, placed ? nodes[i].get_or<int>("y_px", 0) : 0,
-                            placed && nodes[i].get_or<bool>("fullscreen", false));
+      for (const auto& w : p->windows) {
+        p->gui->open_window(w.name, w.at_px, w.fullscreen);
         node.log().info("window '", w.name, "' open (", w.eye, ")");
       }
     }

@@ -140,11 +140,16 @@ struct Replay {
 
   /// Whether an item may go now: its time on the `stamp_ns` axis (pacing), the lockstep window,
   /// the steps asked for. `lockstep_frame`: it is one of the lockstep camera's frames.
+  /// Real time and scaled: when the frame of `stamp_ns` goes (the first frame went at `start`).
+  [[nodiscard]] Clock::time_point due(int64_t stamp_ns) const {
+    return conbe::replay::due_time(start, *first_stamp_ns, stamp_ns, speed);
+  }
+
   bool may_go(int64_t stamp_ns, bool lockstep_frame) {
     if (!first_stamp_ns) first_stamp_ns = stamp_ns;
     switch (mode) {
       case ReplayMode::Realtime:
-      case ReplayMode::Scaled: return Clock::now() >= conbe::replay::due_time(start, *first_stamp_ns, stamp_ns, speed);
+      case ReplayMode::Scaled: return Clock::now() >= due(stamp_ns);
       case ReplayMode::Lockstep: return window.open();
       case ReplayMode::Step: return !lockstep_frame || step_budget > 0;
     }
@@ -294,8 +299,7 @@ void pace(const std::shared_ptr<Replay>& r) {
   if (r->finished_publishing || !r->node->ok()) return;
   auto when = Clock::now() + std::chrono::milliseconds(1);
   if (const auto stamp = r->player->peek_stamp_ns(); stamp && r->first_stamp_ns) {
-    const auto due = conbe::replay::due_time(r->start, *r->first_stamp_ns, *stamp, r->speed);
-    if (due > Clock::now()) when = due;
+    if (const auto due = r->due(*stamp); due > Clock::now()) when = due;
   }
   r->node->at(when, [r] { pace(r); });
 }

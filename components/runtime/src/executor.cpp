@@ -30,14 +30,6 @@ void Executor::wake() {
   cv_.notify_one();
 }
 
-void Executor::wake_at(std::chrono::steady_clock::time_point when) {
-  {
-    std::lock_guard lock(mutex_);
-    if (!wake_at_ || when < *wake_at_) wake_at_ = when;
-  }
-  cv_.notify_one();
-}
-
 void Executor::add_timer(std::chrono::nanoseconds period, std::function<void()> cb) {
   std::lock_guard lock(mutex_);
   timers_.add(period, TimerSchedule::Clock::now(), std::move(cb));
@@ -76,11 +68,6 @@ bool Executor::next(std::vector<size_t>& sources, std::vector<std::function<void
   while (!stopped_) {
     const auto now = TimerSchedule::Clock::now();
     auto wake = timers_.collect_due(now, now + std::chrono::seconds(1), due);
-    if (wake_at_ && now >= *wake_at_) {
-      wake_at_.reset();
-      woken_ = true;
-    }
-    if (wake_at_ && *wake_at_ < wake) wake = *wake_at_;
     for (size_t i = 0; i < sources_.size(); ++i)
       if (sources_[i] == SourceState::Ready) {
         sources_[i] = SourceState::Idle;

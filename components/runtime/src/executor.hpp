@@ -13,7 +13,6 @@
 #include <cstdint>
 #include <functional>
 #include <mutex>
-#include <optional>
 #include <vector>
 
 namespace conbe::rt::detail {
@@ -28,8 +27,6 @@ class Executor {
   void notify_ready(size_t source);
   /// Makes next() return (with no work) once, for housekeeping on the spin thread.
   void wake();
-  /// The same, at `when` (the earliest of several such calls; then none is pending).
-  void wake_at(std::chrono::steady_clock::time_point when);
   void add_timer(std::chrono::nanoseconds period, std::function<void()> cb);
   /// `cb` once, at `when` (TimerSchedule::add_once).
   void add_timer_at(std::chrono::steady_clock::time_point when, std::function<void()> cb);
@@ -50,7 +47,6 @@ class Executor {
   std::vector<SourceState> sources_;
   TimerSchedule timers_;
   bool woken_ = false;
-  std::optional<std::chrono::steady_clock::time_point> wake_at_;
   bool stopped_ = false;
   int exit_code_ = 0;
 };

@@ -588,14 +588,10 @@ void NodeImpl::report_changed_pairs() {
   if (const uint64_t generation = graph_.generation(); generation != pairs_generation_) {
     pairs_generation_ = generation;
     pairs_changed_at_ = now;
-    executor_.wake_at(now + kStill);
+    executor_.add_timer_at(now + kStill, [] {});  // a turn of the spin loop then, which calls this again
     return;
   }
-  if (!pairs_changed_at_) return;
-  if (now < *pairs_changed_at_ + kStill) {
-    executor_.wake_at(*pairs_changed_at_ + kStill);  // an earlier wake-up may have taken this one's place
-    return;
-  }
+  if (!pairs_changed_at_ || now < *pairs_changed_at_ + kStill) return;  // a later change's turn comes
   pairs_changed_at_.reset();
   bool changed = false;
   {

@@ -181,32 +181,22 @@ TEST(Executor, AOneShotTimerComesDueThroughNextNoSoonerThanAsked) {
   Executor executor;
   int fired = 0;
   const auto when = Clock::now() + 20ms;
+  executor.add_timer_at(when + 1h, [&] { fired += 10; });  // a later one asked first: each comes at its time
   executor.add_timer_at(when, [&] { ++fired; });
   std::vector<size_t> sources;
   std::vector<std::function<void()>*> due;
   ASSERT_TRUE(executor.next(sources, due));
   EXPECT_GE(Clock::now(), when);
+  EXPECT_TRUE(sources.empty());
   ASSERT_EQ(due.size(), 1u);
   (*due[0])();
   EXPECT_EQ(fired, 1);
-}
-
-TEST(Executor, WakeAtReturnsOnceWithoutWorkNoSoonerThanAsked) {
-  Executor executor;
-  const auto asked = Clock::now() + 20ms;
-  executor.wake_at(asked + 1h);  // a later one asked first: the earliest counts
-  executor.wake_at(asked);
-  std::vector<size_t> sources;
-  std::vector<std::function<void()>*> due;
-  ASSERT_TRUE(executor.next(sources, due));
-  EXPECT_GE(Clock::now(), asked);
-  EXPECT_TRUE(sources.empty());
-  EXPECT_TRUE(due.empty());
   // Spent: a source made ready now comes out alone, and nothing else is pending.
   const size_t s = executor.add_source();
   executor.notify_ready(s);
   ASSERT_TRUE(executor.next(sources, due));
   EXPECT_EQ(sources, (std::vector<size_t>{s}));
+  EXPECT_TRUE(due.empty());
 }
 
 }  // namespace
