@@ -9,6 +9,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <optional>
 #include <stdexcept>
 
@@ -61,8 +62,11 @@ dds::DomainParticipantQos participant_qos(const std::string& name, const DdsConf
   // Fast DDS), so no datagram leaves the host and none from another host is received.
   if (config.localhost_only) udp->interfaceWhiteList = {"127.0.0.1"};
   qos.transport().user_transports.push_back(udp);
-  if (config.shared_memory)
-    qos.transport().user_transports.push_back(std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
+  if (config.shared_memory) {
+    auto shm = std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>();
+    if (config.shm_port_queue_messages > 0) shm->port_queue_capacity(config.shm_port_queue_messages);
+    qos.transport().user_transports.push_back(shm);
+  }
 
   switch (config.discovery) {
     case Discovery::Multicast: break;
@@ -132,7 +136,7 @@ template <class EntityQos> void apply_common(EntityQos& q, Qos qos) {
 
 DdsEntities::DdsEntities(const std::string& name, const DdsConfig& config, bool observer, const ParticipantRecord& self,
                          const std::optional<SecurityConfig>& security, dds::DomainParticipantListener* listener)
-    : security_(security) {
+    : security_(security), min_reader_depth_(config.min_reader_depth) {
   auto* factory = dds::DomainParticipantFactory::get_instance();
   // Not on a dead process's shared-memory ports, which live peers may still write into unlinked
   // files (zombie_port_guard.hpp): held while the participant opens its ports.
@@ -208,6 +212,7 @@ dds::DataReader* DdsEntities::create_reader(const std::string& dds_topic, Qos qo
   std::lock_guard lock(mutex_);
   dds::DataReaderQos rq = dds::DATAREADER_QOS_DEFAULT;
   apply_common(rq, qos);
+  rq.history().depth = std::max(rq.history().depth, min_reader_depth_);
   dds::DataReader* r =
       subscriber_->create_datareader(topic(dds_topic, type), rq, listener, dds::StatusMask::data_available());
   if (!r) refused("a reader", dds_topic);

@@ -63,6 +63,7 @@ class DdsEntities {
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
   std::map<std::string, bool> raw_types_;  // type name -> registered as bytes
   std::optional<SecurityConfig> security_;
+  int32_t min_reader_depth_ = 0;  // DdsConfig::min_reader_depth
 };
 
 }  // namespace conbe::rt::detail

@@ -47,6 +47,8 @@ NodeImpl::NodeImpl(std::string name, Parameters params, int argc, char** argv, c
   NodeCommandLine cli = parse_node_command_line(name_, params_, argc, argv, options_);
   declared_ = std::move(cli.declared);
   dds_config_ = DdsConfig::load(cli.dds_file);
+  dds_config_.shm_port_queue_messages = options_.receive_queue_messages;
+  dds_config_.min_reader_depth = options_.reader_history_depth;
   const auto security = SecurityConfig::from_environment(cli.enclave, log_);
   secured_ = security.has_value();
   self_.name = name_;

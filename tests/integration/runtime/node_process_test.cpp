@@ -164,18 +164,30 @@ TEST(NodeProcess, AWriterOfFramedSamplesReportsTheFramesAgeAtPublish) {
   EXPECT_EQ(monitor.output().find("frame_age rt/conbe/emotion"), std::string::npos) << monitor.output();
 }
 
-TEST(NodeProcess, SamplesAReaderNeverTookAreCountedAsSkipped) {
+namespace {
+
+/// What a listener heard of a 500 Hz talker while its callback hung for `hang` (then 40 more
+/// steps): every step it printed, the steps it never heard, and its last log line's counts of the
+/// topic (received, lost, skipped).
+struct HangOutcome {
+  std::vector<uint64_t> steps;
+  uint64_t never_heard = 0;
+  uint64_t received = 0, lost = 0, skipped = 0;
+};
+
+HangOutcome listen_through_a_hang(std::chrono::milliseconds hang, std::vector<std::string> listener_args = {}) {
+  HangOutcome o;
   conbe::testing::TempDir dir;
-  const std::string hang = dir.file("hang");
-  // 500 Hz: over a 3 s hang about 1500 samples, far beyond what the reader's history (32) and
-  // Fast DDS's buffers on the way hold (at 100 Hz, 300 samples sometimes all arrived: 2 runs in 3).
+  const std::string hang_file = dir.file("hang");
   Process talker({bin("conbe-test-talker"), "rate_hz:=500"});
-  Process listener({bin("conbe-test-listener"), "hang_file:=" + hang});
-  ASSERT_TRUE(listener.wait_for_output("heard step", 60s)) << listener.output();
-  std::ofstream(hang).put('x');
-  ASSERT_TRUE(listener.wait_for_output("hanging in a callback", 20s)) << listener.output();
-  std::this_thread::sleep_for(3s);
-  std::filesystem::remove(hang);
+  std::vector<std::string> args{bin("conbe-test-listener"), "hang_file:=" + hang_file};
+  args.insert(args.end(), listener_args.begin(), listener_args.end());
+  Process listener(args);
+  EXPECT_TRUE(listener.wait_for_output("heard step", 60s)) << listener.output();
+  std::ofstream(hang_file).put('x');
+  EXPECT_TRUE(listener.wait_for_output("hanging in a callback", 20s)) << listener.output();
+  std::this_thread::sleep_for(hang);
+  std::filesystem::remove(hang_file);
   auto steps_heard = [&listener] {
     std::vector<uint64_t> steps;
     static const std::regex heard(R"(heard step (\d+))");
@@ -185,21 +197,46 @@ TEST(NodeProcess, SamplesAReaderNeverTookAreCountedAsSkipped) {
     return steps;
   };
   const uint64_t at_hang = steps_heard().back();
-  ASSERT_TRUE(conbe::testing::wait_until([&] { return steps_heard().back() > at_hang + 40; }, 60s)) << listener.output();
+  EXPECT_TRUE(conbe::testing::wait_until([&] { return steps_heard().back() > at_hang + 40; }, 60s)) << listener.output();
   listener.signal(SIGINT);
-  ASSERT_EQ(listener.wait(20s), 0) << listener.output();
-
-  const auto steps = steps_heard();
-  uint64_t never_heard = 0;
-  for (size_t i = 1; i < steps.size(); ++i) {
-    ASSERT_GT(steps[i], steps[i - 1]) << "steps out of order";
-    never_heard += steps[i] - steps[i - 1] - 1;
+  EXPECT_EQ(listener.wait(20s), 0) << listener.output();
+  o.steps = steps_heard();
+  for (size_t i = 1; i < o.steps.size(); ++i) {
+    EXPECT_GT(o.steps[i], o.steps[i - 1]) << "steps out of order";
+    if (o.steps[i] > o.steps[i - 1]) o.never_heard += o.steps[i] - o.steps[i - 1] - 1;
   }
   static const std::regex summary(R"(received \S*emotion=(\d+) lost=(\d+) skipped=(\d+))");
   std::smatch m;
   const std::string out = listener.output();
-  ASSERT_TRUE(std::regex_search(out, m, summary)) << out;
-  EXPECT_GT(never_heard, 0u) << "the hang lost nothing: the test proves nothing";
-  EXPECT_EQ(std::stoull(m[3].str()), never_heard) << out;
-  EXPECT_EQ(std::stoull(m[1].str()), steps.size()) << out;
+  EXPECT_TRUE(std::regex_search(out, m, summary)) << out;
+  if (!m.empty()) {
+    o.received = std::stoull(m[1].str());
+    o.lost = std::stoull(m[2].str());
+    o.skipped = std::stoull(m[3].str());
+  }
+  return o;
+}
+
+}  // namespace
+
+TEST(NodeProcess, SamplesAReaderNeverTookAreCountedAsSkipped) {
+  // 500 Hz: over a 3 s hang about 1500 samples, far beyond what the reader's history (32) and
+  // Fast DDS's buffers on the way hold (at 100 Hz, 300 samples sometimes all arrived: 2 runs in 3).
+  const HangOutcome o = listen_through_a_hang(3s);
+  EXPECT_GT(o.never_heard, 0u) << "the hang lost nothing: the test proves nothing";
+  EXPECT_EQ(o.skipped, o.never_heard);
+  EXPECT_EQ(o.received, o.steps.size());
+}
+
+TEST(NodeProcess, DeepReceiveBuffersKeepWhatCameWhileTheSpinThreadWasBusy) {
+  // The spin thread blocked for 0.5 s (a timer), the DDS threads receiving: ~250 samples go into
+  // the reader's history. With its default depth (32) most are overwritten, counted as skipped;
+  // with conbe-record's buffering (NodeOptions::deep_receive_buffers) none is.
+  const HangOutcome plain = listen_through_a_hang(500ms, {"hang_in_timer:=true"});
+  EXPECT_GT(plain.skipped, 0u) << "the hang lost nothing: the test proves nothing";
+  EXPECT_EQ(plain.skipped, plain.never_heard);
+  const HangOutcome deep = listen_through_a_hang(500ms, {"hang_in_timer:=true", "--deep-receive-buffers"});
+  EXPECT_EQ(deep.never_heard, 0u);
+  EXPECT_EQ(deep.lost + deep.skipped, 0u);
+  EXPECT_EQ(deep.received, deep.steps.size());
 }

@@ -60,6 +60,14 @@ Recorded read_all(const std::string& file) {
   return r;
 }
 
+/// A process's last "samples:" line (what each reader received, lost and skipped), for a failure's
+/// message: `who` is its log prefix ("[record]"), "" for a process's own log.
+std::string samples_line(const std::string& log, const std::string& who = "") {
+  const auto at = log.rfind(who + " INFO  samples:");
+  if (at == std::string::npos) return "(no samples line of " + who + ")";
+  return log.substr(at, log.find('\n', at) - at);
+}
+
 uint64_t count(const Recorded& r, const std::string& topic) {
   const auto it = r.data.find(topic);
   return it == r.data.end() ? 0 : it->second.size();
@@ -116,9 +124,9 @@ TEST(RecordReplay, Condition1RecordedWholeAndAKilledRecorderRecovered) {
   const std::string rec_log = recorder.output();
   EXPECT_GE(std::distance(std::sregex_iterator(rec_log.begin(), rec_log.end(), progress), std::sregex_iterator()), 3) << rec_log;
   const uint64_t hand = count(r, "/conbe/features/hand");
-  EXPECT_EQ(count(r, "/conbe/features/head") + hand, frames);
-  EXPECT_EQ(count(r, "/conbe/dopamine"), hand);
-  EXPECT_EQ(count(r, "/conbe/motivation"), hand);
+  EXPECT_EQ(count(r, "/conbe/features/head") + hand, frames) << samples_line(rec_log);
+  EXPECT_EQ(count(r, "/conbe/dopamine"), hand) << samples_line(rec_log);
+  EXPECT_EQ(count(r, "/conbe/motivation"), hand) << samples_line(rec_log);
   for (const char* t : {"/conbe/emotion", "/conbe/behavior", "/conbe/joint_targets/arm", "/conbe/joint_targets/head",
                         "/conbe/factors", "/diagnostics"})
     EXPECT_GT(count(r, t), 0u) << t;
@@ -232,7 +240,8 @@ TEST(RecordReplay, PlayingTheRecordingBackGivesItsMessagesAgain) {
       } else {
         const auto differ = std::mismatch(after.begin(), after.end(), before.begin(), before.end());
         EXPECT_TRUE(after == before) << ch.topic << ": " << after.size() << " of " << before.size()
-                                     << " messages, the first difference at message " << (differ.first - after.begin());
+                                     << " messages, the first difference at message " << (differ.first - after.begin())
+                                     << "; " << samples_line(recorder.output());
       }
       ++exact;
     } else {
@@ -286,9 +295,10 @@ TEST(RecordReplay, TheRobotRecomputesTheRecordedEmotionsBehaviorsAndJointTargets
 
   const Recorded original = read_all(full), again = read_all(recomputed);
   ASSERT_TRUE(again.scan.complete) << "the launch's recorder wrote its summary when it stopped";
+  const std::string recorder_counts = samples_line(launch.output(), "[record]");
   for (const char* topic : {"/conbe/features/hand", "/conbe/features/head", "/conbe/emotion", "/conbe/behavior"}) {
     ASSERT_EQ(again.data.count(topic), 1u) << topic;
-    EXPECT_EQ(again.data.at(topic).size(), original.data.at(topic).size()) << topic;
+    EXPECT_EQ(again.data.at(topic).size(), original.data.at(topic).size()) << topic << "; " << recorder_counts;
     EXPECT_TRUE(again.data.at(topic) == original.data.at(topic)) << topic << " differs from the recording";
   }
   for (const char* topic : {"/conbe/joint_targets/arm", "/conbe/joint_targets/head"}) {
@@ -302,7 +312,7 @@ TEST(RecordReplay, TheRobotRecomputesTheRecordedEmotionsBehaviorsAndJointTargets
     // Both: before motion closed the lockstep window (motion/applied), the recompute ran ahead of
     // motion, whose readers lost 57-110 samples of each input, and the head's targets got a tail
     // (149 and 174 against 123 recorded) and the arm's differed.
-    EXPECT_EQ(b.size(), a.size()) << topic;
-    EXPECT_TRUE(a == b) << topic << ": " << same << " of " << a.size() << " equal";
+    EXPECT_EQ(b.size(), a.size()) << topic << "; " << recorder_counts;
+    EXPECT_TRUE(a == b) << topic << ": " << same << " of " << a.size() << " equal; " << recorder_counts;
   }
 }
