@@ -63,14 +63,27 @@ void FrameProgress::on_frame(const std::string& topic, const std::string& frame_
   }
 }
 
+std::optional<std::pair<std::string, double>> FrameProgress::longest_behind() const {
+  std::optional<std::pair<std::string, double>> longest;
+  for (const auto& [camera, since_s] : first_entry_since_terminal_s_) {
+    if (!last_terminal_s_.count(camera) && !last_terminal_s_.empty()) continue;  // never reaches the end
+    if (!longest || since_s < longest->second) longest = {camera, since_s};
+  }
+  return longest;
+}
+
+std::optional<double> FrameProgress::behind_for_s(double now_s) const {
+  const auto longest = longest_behind();
+  return longest ? std::optional<double>(now_s - longest->second) : std::nullopt;
+}
+
 std::optional<std::string> FrameProgress::check(double now_s) const {
   if (!last_entry_s_) return std::nullopt;  // nothing entered yet: nothing can be stuck
   const double n = config_.stall_after_s;
   // Frames: some entered after the last that reached the end, longer ago than the limit.
-  for (const auto& [camera, since_s] : first_entry_since_terminal_s_) {
+  if (const auto longest = longest_behind(); longest && now_s - longest->second > n) {
+    const auto& [camera, since_s] = *longest;
     const auto last = last_terminal_s_.find(camera);
-    if (last == last_terminal_s_.end() && !last_terminal_s_.empty()) continue;  // never reaches the end
-    if (now_s - since_s <= n) continue;
     std::ostringstream why;
     why << std::fixed << std::setprecision(1) << "no new " << camera << " frame reached ";
     for (std::size_t i = 0; i < config_.terminal.size(); ++i) why << (i ? " or " : "") << config_.terminal[i];

@@ -8,11 +8,14 @@
 #include "conbe/runtime/time.hpp"
 #include "conbe/stall_detector/frame_progress.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <functional>
 #include <map>
 #include <memory>
 #include <optional>
+#include <string>
+#include <vector>
 
 namespace {
 
@@ -22,14 +25,17 @@ namespace rt = conbe::rt;
 struct Detector {
   explicit Detector(conbe::stall::FrameProgressConfig c) : progress(std::move(c)) {}
   conbe::stall::FrameProgress progress;
+  // The stages between the entry and the end, read only while frames are behind (see main).
+  std::vector<std::string> between;
+  std::vector<rt::Subscription> between_subscriptions;
   Clock::time_point start = Clock::now();
   bool stalled = false;
   std::optional<double> holding_since_s;  // a stall held while a pair of components is not paired
   [[nodiscard]] double now_s() const { return std::chrono::duration<double>(Clock::now() - start).count(); }
 };
 
-template <class T> void watch_frames(rt::Node& node, const std::string& topic, const std::shared_ptr<Detector>& d) {
-  node.subscribe<T>(topic, rt::Qos::Pipeline, [d, topic](const T& m) {
+template <class T> rt::Subscription watch_frames(rt::Node& node, const std::string& topic, const std::shared_ptr<Detector>& d) {
+  return node.subscribe<T>(topic, rt::Qos::Pipeline, [d, topic](const T& m) {
     d->progress.on_frame(topic, m.frame().header().frame_id(), m.frame().seq(), rt::to_ns(m.frame().header().stamp()),
                          d->now_s());
   });
@@ -68,6 +74,9 @@ int main(int argc, char** argv) {
              "topics that must publish something (resends count) within stall_after_s while frames enter; "
              "eyes/image is allowed too")
       .number("stall_after_s", 10.0, 0.1, 3600.0, "s", "how long frames may not get through before the run fails")
+      .flag("watch_stages_always", false,
+            "read the stages between entry and end all the time; by default only once frames have not got through "
+            "for half of stall_after_s (what the report names is the same: the frames that are stuck)")
       .number("report_period_s", 0.0, 0.0, 3600.0, "s", "a progress line (topic=count:seq:stamp_ns) this often; 0: none")
       .number("pairing_hold_s", 50.0, 0.0, 3600.0, "s",
               "a stall while a pair of components on this host has not paired (the pairing watch restarts one side "
@@ -82,21 +91,32 @@ int main(int argc, char** argv) {
     c.stall_after_s = p.get_double("stall_after_s");
     auto d = std::make_shared<Detector>(c);
     using namespace conbe_msgs::msg;
-    const std::map<std::string, std::function<void(const std::string&)>> by_type = {
-        {"head", [&](const std::string& t) { watch_frames<Features>(node, t, d); }},
-        {"hand", [&](const std::string& t) { watch_frames<Features>(node, t, d); }},
-        {"dopamine", [&](const std::string& t) { watch_frames<Dopamine>(node, t, d); }},
-        {"motivation", [&](const std::string& t) { watch_frames<Motivation>(node, t, d); }},
-        {"factors", [&](const std::string& t) { watch_frames<Factors>(node, t, d); }},
-        {"emotion", [&](const std::string& t) { watch_frames<EmotionState>(node, t, d); }},
-        {"behavior", [&](const std::string& t) { watch_frames<BehaviorState>(node, t, d); }},
-        {"arm", [&](const std::string& t) { watch_frames<JointTargets>(node, t, d); }},
-        {"image", [&](const std::string& t) {
+    using Watch = std::function<rt::Subscription(rt::Node&, const std::string&, const std::shared_ptr<Detector>&)>;
+    static const std::map<std::string, Watch> by_type = {
+        {"head", watch_frames<Features>},
+        {"hand", watch_frames<Features>},
+        {"dopamine", watch_frames<Dopamine>},
+        {"motivation", watch_frames<Motivation>},
+        {"factors", watch_frames<Factors>},
+        {"emotion", watch_frames<EmotionState>},
+        {"behavior", watch_frames<BehaviorState>},
+        {"arm", watch_frames<JointTargets>},
+        {"image", [](rt::Node& n, const std::string& t, const std::shared_ptr<Detector>& det) {
            // The eyes' image carries the stamp of the emotion it shows: a stamp, no frame.
-           node.subscribe<sensor_msgs::msg::Image>(t, rt::Qos::Sensor, [d, t](const sensor_msgs::msg::Image& m) {
-             d->progress.on_frame(t, m.header().frame_id(), 0, rt::to_ns(m.header().stamp()), d->now_s());
+           return n.subscribe<sensor_msgs::msg::Image>(t, rt::Qos::Sensor, [det, t](const sensor_msgs::msg::Image& m) {
+             det->progress.on_frame(t, m.header().frame_id(), 0, rt::to_ns(m.header().stamp()), det->now_s());
            });
          }},
+    };
+    auto watcher = [](const std::string& topic) -> const Watch& {
+      std::string base = topic.substr(topic.find_last_of('/') + 1);
+      if (topic.rfind("joint_targets/", 0) == 0) base = "arm";
+      const auto it = by_type.find(base);
+      if (it == by_type.end())
+        throw rt::ConfigError("parameter 'chain'/'live_topics': '" + topic +
+                              "' is not a topic the detector knows (features/*, dopamine, motivation, factors, emotion, "
+                              "behavior, joint_targets/*, eyes/image)");
+      return it->second;
     };
     std::vector<std::string> topics = c.chain;
     for (const auto& t : c.live)
@@ -107,19 +127,34 @@ int main(int argc, char** argv) {
     for (const auto& t : c.terminal)
       if (std::find(c.chain.begin(), c.chain.end(), t) == c.chain.end())
         throw rt::ConfigError("parameter 'terminal_topics': '" + t + "' is not in 'chain'");
+    // The rules read the entry, terminal and live topics only; the stages between serve the report
+    // (where the stuck frames got to). Read while frames get through, they were a third of the
+    // detector's samples for nothing; read from half of stall_after_s on, they name the same stage:
+    // the frames stuck then keep entering and reach it.
+    auto in = [](const std::vector<std::string>& list, const std::string& t) {
+      return std::find(list.begin(), list.end(), t) != list.end();
+    };
+    const bool always = p.get_bool("watch_stages_always");
     for (const auto& topic : topics) {
-      std::string base = topic.substr(topic.find_last_of('/') + 1);
-      if (topic.rfind("joint_targets/", 0) == 0) base = "arm";
-      const auto it = by_type.find(base);
-      if (it == by_type.end())
-        throw rt::ConfigError("parameter 'chain'/'live_topics': '" + topic +
-                              "' is not a topic the detector knows (features/*, dopamine, motivation, factors, emotion, "
-                              "behavior, joint_targets/*, eyes/image)");
-      it->second(topic);
+      const Watch& watch = watcher(topic);
+      if (!always && in(c.chain, topic) && !in(c.entry, topic) && !in(c.terminal, topic) && !in(c.live, topic))
+        d->between.push_back(topic);
+      else
+        watch(node, topic, d);
     }
     const double pairing_hold_s = p.get_double("pairing_hold_s");
-    node.every(std::chrono::milliseconds(200), [d, &node, pairing_hold_s] {
+    const double watch_between_after_s = c.stall_after_s / 2;
+    node.every(std::chrono::milliseconds(200), [d, &node, pairing_hold_s, watch_between_after_s, watcher] {
       if (d->stalled) return;
+      const auto behind_s = d->progress.behind_for_s(d->now_s());
+      if (!d->between.empty() && d->between_subscriptions.empty() && behind_s && *behind_s >= watch_between_after_s) {
+        node.log().info("frames have not got through for ", *behind_s, " s: watching the stages between too");
+        for (const auto& topic : d->between) d->between_subscriptions.push_back(watcher(topic)(node, topic, d));
+      } else if (!d->between_subscriptions.empty() && (!behind_s || *behind_s < watch_between_after_s / 2)) {
+        // Through again (a held stall healed): back to the rules' topics alone.
+        for (auto& s : d->between_subscriptions) node.unsubscribe(s);
+        d->between_subscriptions.clear();
+      }
       const auto stall = d->progress.check(d->now_s());
       if (!stall) {
         d->holding_since_s.reset();

@@ -27,6 +27,7 @@
 #include <set>
 #include <sstream>
 #include <thread>
+#include <utility>
 
 using namespace std::chrono_literals;
 using conbe::testing::bin;
@@ -400,6 +401,14 @@ TEST_F(Launch, CleansSharedMemoryThatACrashedFastDdsProcessLeft) {
       const auto port = [](const std::string& f) { return f.rfind("fastrtps_port", 0) == 0; };
       return std::any_of(files.begin(), files.end(), segment_lock) && std::any_of(files.begin(), files.end(), port);
     })) << "the monitor made no segment and port of its own";
+    // Its transport set up whole: a kill between a port's mutex and its file (once, in a full run)
+    // left a lone sem.fastrtps_portN_mutex that no cleaner can tell from a live start's.
+    auto before = shm_files();
+    ASSERT_TRUE(wait_until([&] {
+      std::this_thread::sleep_for(300ms);
+      const auto now = shm_files();
+      return std::exchange(before, now) == now;
+    }, 20s));
     victim.signal(SIGKILL);
     victim.wait(10s);
   }

@@ -87,3 +87,20 @@ TEST(FrameProgress, ALiveTopicThatFallsSilentWhileFramesEnterIsAStall) {
   // Once frames stop entering too (the end of a dataset), silence is no stall.
   EXPECT_FALSE(p.check(100.0));
 }
+
+TEST(FrameProgress, BehindCountsFromTheFirstFrameThatEnteredAfterTheLastThatReachedTheEnd) {
+  FrameProgress p(config());
+  EXPECT_FALSE(p.behind_for_s(0.0));
+  hand_frame(p, 0, 0.0, "behavior");
+  EXPECT_FALSE(p.behind_for_s(0.1)) << "frame 0 got through: nothing waits";
+  hand_frame(p, 1, 1.0, "motivation");
+  hand_frame(p, 2, 2.0, "dopamine");
+  ASSERT_TRUE(p.behind_for_s(3.5));
+  EXPECT_DOUBLE_EQ(*p.behind_for_s(3.5), 2.5);  // since frame 1 entered
+  EXPECT_FALSE(p.check(3.5));                   // under stall_after_s (5): no stall yet
+  // Head frames never reach behavior once hand frames have: they are not waited for.
+  p.on_frame("features/head", "head_camera", 0, 0, 0.5);
+  EXPECT_DOUBLE_EQ(*p.behind_for_s(3.5), 2.5);
+  hand_frame(p, 3, 4.0, "behavior");
+  EXPECT_FALSE(p.behind_for_s(4.0)) << "frame 3 reached the end";
+}

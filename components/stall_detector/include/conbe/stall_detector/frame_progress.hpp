@@ -20,6 +20,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace conbe::stall {
@@ -51,12 +52,18 @@ class FrameProgress {
   void on_sample(const std::string& topic, double now_s);
   /// The stall report (one line) once a rule is broken; nullopt while frames flow.
   [[nodiscard]] std::optional<std::string> check(double now_s) const;
+  /// How long the frames rule has been counting towards a stall: frames of a camera entered and no
+  /// newer one reached the end for this long (the longest over the cameras the rule weighs);
+  /// nullopt while none waits.
+  [[nodiscard]] std::optional<double> behind_for_s(double now_s) const;
   /// topic=count:seq:stamp_ns for every watched topic, in order (for logs and tests).
   [[nodiscard]] std::string progress_line() const;
   [[nodiscard]] const std::map<std::string, TopicProgress>& topics() const { return topics_; }
 
  private:
   [[nodiscard]] std::string report(const std::string& why) const;
+  /// The camera the frames rule has been counting for longest, and since when.
+  [[nodiscard]] std::optional<std::pair<std::string, double>> longest_behind() const;
   [[nodiscard]] bool is_entry(const std::string& topic) const;
   [[nodiscard]] bool is_terminal(const std::string& topic) const;
   FrameProgressConfig config_;
