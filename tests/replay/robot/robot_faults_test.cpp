@@ -106,13 +106,14 @@ std::map<std::string, TopicSeen> last_progress(const std::string& output) {
   return out;
 }
 
-/// The whole robot in real time on a looped dataset, with the stall detector reporting progress.
+/// The whole robot in real time on a looped dataset, with the stall detector reporting the progress
+/// of every stage (read all the time: each restarted component's topic is its evidence of rejoining).
 conbe::testing::Process launch_robot(const fs::path& run_dir, const fs::path& latency_csv) {
   return conbe::testing::Process(
       {conbe::testing::bin("conbe-launch"), kSource + "/bringup/sim.yaml", "--run-dir", run_dir.string(),
        "dataset:=" + kBuild + "/datasets/condition1", "replay.loop:=true", "bridge.bind_port:=0",
        "hw_dynamixel.latency_log:=" + latency_csv.string(),
-       "stall_detector.report_period_s:=0.25",
+       "stall_detector.report_period_s:=0.25", "stall_detector.watch_stages_always:=true",
        "stall_detector.live_topics:=[joint_targets/arm, joint_targets/head, eyes/image]"});
 }
 
