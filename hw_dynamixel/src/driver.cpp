@@ -521,6 +521,7 @@ void Driver::apply_pending(Clock::time_point now, bool& carried_new_target) {
     if (!pending[k].valid) continue;
     Joint& j = joints_[k];
     j.last_target = now;
+    j.targeted = true;
     if (!j.responding) continue;  // a vanished servo's joint is held
     if (is_fault(j.off_reason)) continue;
     j.goal = pending[k].goal;
@@ -628,20 +629,27 @@ void Driver::torque_off(Joint& j, TorqueOffReason why) {
 }
 
 void Driver::check_watchdog(Clock::time_point now) {
+  const bool off = options_.watchdog_action == WatchdogAction::TorqueOff;
+  const std::string action = off ? "torque off" : "holding";
+  std::string never_targeted;  // one line for them: at start-up every joint waits for its first target
   for (Joint& j : joints_) {
     if (j.watchdog_tripped || !j.torque_on || !j.responding) continue;
     if (now - j.last_target < to_duration(options_.watchdog_timeout_s)) continue;
     j.watchdog_tripped = true;
     ++stats_.watchdog_trips;
-    if (options_.watchdog_action == WatchdogAction::TorqueOff) {
+    if (off) {
       torque_off(j, TorqueOffReason::Watchdog);
-      event(j.cfg.joint + ": no target for " + std::to_string(options_.watchdog_timeout_s) + " s, torque off");
     } else {
       // Hold: stop where it is rather than finishing a move nobody commands any more.
       if (j.reading.have_state) j.goal.position_ticks = joint_to_ticks(j, j.reading.position_rad);
-      event(j.cfg.joint + ": no target for " + std::to_string(options_.watchdog_timeout_s) + " s, holding");
     }
+    if (j.targeted)
+      event(j.cfg.joint + ": no target for " + fixed(options_.watchdog_timeout_s, 2) + " s, " + action);
+    else
+      never_targeted += (never_targeted.empty() ? "" : " ") + j.cfg.joint;
   }
+  if (!never_targeted.empty())
+    event("no target yet " + fixed(options_.watchdog_timeout_s, 2) + " s after start-up, " + action + ": " + never_targeted);
 }
 
 bool Driver::answers_with_wide_margin(Joint& j) {

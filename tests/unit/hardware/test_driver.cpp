@@ -494,6 +494,14 @@ TEST_P(HwDriver, WatchdogHoldFreezesTheGoalAtThePresentPosition) {
   (void)rig.driver.set_targets(cmd({"arm_joint1"}, {1.0}), rig.clock.now());
   rig.run_for(700ms);
   EXPECT_EQ(rig.driver.stats().watchdog_trips, 3u);
+  // The joint whose targets stopped is named alone; those that never had one since start-up, in one line.
+  const auto events = rig.driver.take_events();
+  auto has = [&](const std::string& text) {
+    return std::any_of(events.begin(), events.end(), [&](const std::string& e) { return e.find(text) != std::string::npos; });
+  };
+  EXPECT_TRUE(has("arm_joint1: no target for 0.50 s, holding"));
+  EXPECT_TRUE(has("no target yet 0.50 s after start-up, holding: "));
+  EXPECT_FALSE(has("start-up, holding: arm_joint1"));
   const uint16_t present = rig.present(1);
   EXPECT_LT(present, rig.model(1).position_ticks(0.6));
   EXPECT_GT(present, rig.model(1).position_ticks(0.4));

@@ -210,6 +210,7 @@ class Driver {
     int consecutive_timeouts = 0;
     int probe_countdown = 0;
     Clock::time_point last_target{};
+    bool targeted = false;  // a target came since start-up (the watchdog says so when it trips)
     bool watchdog_tripped = false;
     bool creeping = false;        // outside its limits since start-up: goals at most creep_units fast
     uint16_t creep_units = 1;
