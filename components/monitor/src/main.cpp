@@ -16,6 +16,8 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <optional>
 #include <unistd.h>
@@ -143,6 +145,28 @@ void print_list(const std::vector<EndpointInfo>& endpoints, const std::string& s
 }
 
 /// Waits until a remote publisher of `topic` is known and returns it.
+/// A secured list after --wait: a participant whose DDS Security handshake is still under way shows
+/// no endpoint and "NOT authenticated". Under load a handshake took longer than the 6 s a test gave
+/// it (the others had finished), so the list waits for those still pending, at most
+/// kHandshakeGrace more, then a second for the endpoints they announce once authenticated. One whose
+/// handshake never ends (Fast DDS 2.9.1 stalls one now and then) is listed as it is after that.
+void wait_for_handshakes(Node& node) {
+  constexpr auto kHandshakeGrace = std::chrono::seconds(10);
+  auto pending = [&node] {
+    const auto ps = node.participants();
+    return std::count_if(ps.begin(), ps.end(), [](const conbe::rt::ParticipantInfo& p) {
+      return p.authentication == conbe::rt::ParticipantInfo::Authentication::Pending;
+    });
+  };
+  if (pending() == 0) return;
+  node.log().info("waiting for the security handshake with ", pending(), " participant(s), at most ",
+                  kHandshakeGrace.count(), " s");
+  const auto deadline = std::chrono::steady_clock::now() + kHandshakeGrace;
+  while (pending() > 0 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  std::this_thread::sleep_for(std::chrono::seconds(1));
+}
+
 std::optional<EndpointInfo> find_publisher(Node& node, const std::string& topic, double wait_s) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(wait_s);
   while (node.ok()) {
@@ -232,6 +256,7 @@ int main(int argc, char** argv) {
         }
         if (o.command == "list" || o.command == "nodes") {
           std::this_thread::sleep_for(std::chrono::duration<double>(o.wait_s));
+          if (o.command == "list") wait_for_handshakes(node);
           if (o.command == "list") {
             print_list(node.endpoints(), node.name());
             print_participants(node.participants());

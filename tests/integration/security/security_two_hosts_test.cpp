@@ -13,6 +13,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <iostream>
+
 #include <unistd.h>
 
 using namespace std::chrono_literals;
@@ -117,16 +119,27 @@ TEST_F(SecurityTwoHosts, TheMonitorOnAnotherHostListsAndEchoesEveryTopic) {
   start_robot(rig);
   Process talker(hosts_->on_robot({bin("conbe-test-talker"), "--enclave", "emotion", "--dds", dds_}), robot_env());
 
-  Process list = on_laptop({bin("conbe-monitor"), "--dds", dds_, "list", "--wait", "6"}, secured(keystore()));
-  ASSERT_EQ(list.wait(60s), 0) << list.output();
+  auto list_once = [&] {
+    Process list = on_laptop({bin("conbe-monitor"), "--dds", dds_, "list", "--wait", "6"}, secured(keystore()));
+    EXPECT_EQ(list.wait(60s), 0) << list.output();
+    return list.output();
+  };
+  std::string listed = list_once();
+  if (listed.find("NOT authenticated") != std::string::npos) {
+    // Fast DDS 2.9.1 now and then never finishes one participant's handshake (docs/security.md):
+    // the monitor waited 10 s more for it. A new monitor is a new participant, with new handshakes;
+    // a user would run it again too.
+    std::cout << "a handshake did not finish; listing again:\n" << listed << std::endl;
+    listed = list_once();
+  }
   const std::vector<std::string> topics = {"/conbe/joint_states", "/conbe/servo_states", "/conbe/joint_targets/arm",
                                            "/conbe/emotion", "/diagnostics"};
-  for (const auto& t : topics) EXPECT_THAT(list.output(), HasSubstr(t + "  [")) << t;
-  EXPECT_THAT(list.output(), HasSubstr("publisher   hw_dynamixel @ "));
-  EXPECT_THAT(list.output(), HasSubstr("publisher   motion @ "));
-  EXPECT_THAT(list.output(), HasSubstr("  authenticated as CN=hw_dynamixel\n"));
-  EXPECT_THAT(list.output(), HasSubstr("  authenticated as CN=motion\n"));
-  EXPECT_THAT(list.output(), HasSubstr("  authenticated as CN=emotion\n"));
+  for (const auto& t : topics) EXPECT_THAT(listed, HasSubstr(t + "  [")) << t;
+  EXPECT_THAT(listed, HasSubstr("publisher   hw_dynamixel @ "));
+  EXPECT_THAT(listed, HasSubstr("publisher   motion @ "));
+  EXPECT_THAT(listed, HasSubstr("  authenticated as CN=hw_dynamixel\n"));
+  EXPECT_THAT(listed, HasSubstr("  authenticated as CN=motion\n"));
+  EXPECT_THAT(listed, HasSubstr("  authenticated as CN=emotion\n"));
 
   for (const auto& t : topics) {
     Process echo = on_laptop({bin("conbe-monitor"), "--dds", dds_, "echo", t, "--json", "--count", "1", "--wait", "20"},
