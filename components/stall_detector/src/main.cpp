@@ -10,7 +10,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -39,6 +38,32 @@ template <class T> rt::Subscription watch_frames(rt::Node& node, const std::stri
     d->progress.on_frame(topic, m.frame().header().frame_id(), m.frame().seq(), rt::to_ns(m.frame().header().stamp()),
                          d->now_s());
   });
+}
+
+rt::Subscription watch_eyes_image(rt::Node& node, const std::string& topic, const std::shared_ptr<Detector>& d) {
+  // The eyes' image carries the stamp of the emotion it shows: a stamp, no frame.
+  return node.subscribe<sensor_msgs::msg::Image>(topic, rt::Qos::Sensor, [d, topic](const sensor_msgs::msg::Image& m) {
+    d->progress.on_frame(topic, m.header().frame_id(), 0, rt::to_ns(m.header().stamp()), d->now_s());
+  });
+}
+
+using Watch = rt::Subscription (*)(rt::Node&, const std::string&, const std::shared_ptr<Detector>&);
+
+/// How to read a watched topic, by the last part of its name; ConfigError for one it does not know.
+Watch watcher_for(const std::string& topic) {
+  using namespace conbe_msgs::msg;
+  const std::string base = topic.substr(topic.find_last_of('/') + 1);
+  if (topic.rfind("joint_targets/", 0) == 0) return watch_frames<JointTargets>;
+  if (base == "head" || base == "hand") return watch_frames<Features>;
+  if (base == "dopamine") return watch_frames<Dopamine>;
+  if (base == "motivation") return watch_frames<Motivation>;
+  if (base == "factors") return watch_frames<Factors>;
+  if (base == "emotion") return watch_frames<EmotionState>;
+  if (base == "behavior") return watch_frames<BehaviorState>;
+  if (base == "image") return watch_eyes_image;
+  throw rt::ConfigError("parameter 'chain'/'live_topics': '" + topic +
+                        "' is not a topic the detector knows (features/*, dopamine, motivation, factors, emotion, "
+                        "behavior, joint_targets/*, eyes/image)");
 }
 
 /// What this component publishes and subscribes (conbe/runtime/interface.hpp): the runtime refuses
@@ -90,34 +115,6 @@ int main(int argc, char** argv) {
     c.live = p.get_strings("live_topics");
     c.stall_after_s = p.get_double("stall_after_s");
     auto d = std::make_shared<Detector>(c);
-    using namespace conbe_msgs::msg;
-    using Watch = std::function<rt::Subscription(rt::Node&, const std::string&, const std::shared_ptr<Detector>&)>;
-    static const std::map<std::string, Watch> by_type = {
-        {"head", watch_frames<Features>},
-        {"hand", watch_frames<Features>},
-        {"dopamine", watch_frames<Dopamine>},
-        {"motivation", watch_frames<Motivation>},
-        {"factors", watch_frames<Factors>},
-        {"emotion", watch_frames<EmotionState>},
-        {"behavior", watch_frames<BehaviorState>},
-        {"arm", watch_frames<JointTargets>},
-        {"image", [](rt::Node& n, const std::string& t, const std::shared_ptr<Detector>& det) {
-           // The eyes' image carries the stamp of the emotion it shows: a stamp, no frame.
-           return n.subscribe<sensor_msgs::msg::Image>(t, rt::Qos::Sensor, [det, t](const sensor_msgs::msg::Image& m) {
-             det->progress.on_frame(t, m.header().frame_id(), 0, rt::to_ns(m.header().stamp()), det->now_s());
-           });
-         }},
-    };
-    auto watcher = [](const std::string& topic) -> const Watch& {
-      std::string base = topic.substr(topic.find_last_of('/') + 1);
-      if (topic.rfind("joint_targets/", 0) == 0) base = "arm";
-      const auto it = by_type.find(base);
-      if (it == by_type.end())
-        throw rt::ConfigError("parameter 'chain'/'live_topics': '" + topic +
-                              "' is not a topic the detector knows (features/*, dopamine, motivation, factors, emotion, "
-                              "behavior, joint_targets/*, eyes/image)");
-      return it->second;
-    };
     std::vector<std::string> topics = c.chain;
     for (const auto& t : c.live)
       if (std::find(topics.begin(), topics.end(), t) == topics.end()) topics.push_back(t);
@@ -136,7 +133,7 @@ int main(int argc, char** argv) {
     };
     const bool always = p.get_bool("watch_stages_always");
     for (const auto& topic : topics) {
-      const Watch& watch = watcher(topic);
+      const Watch watch = watcher_for(topic);
       if (!always && in(c.chain, topic) && !in(c.entry, topic) && !in(c.terminal, topic) && !in(c.live, topic))
         d->between.push_back(topic);
       else
@@ -144,12 +141,12 @@ int main(int argc, char** argv) {
     }
     const double pairing_hold_s = p.get_double("pairing_hold_s");
     const double watch_between_after_s = c.stall_after_s / 2;
-    node.every(std::chrono::milliseconds(200), [d, &node, pairing_hold_s, watch_between_after_s, watcher] {
+    node.every(std::chrono::milliseconds(200), [d, &node, pairing_hold_s, watch_between_after_s] {
       if (d->stalled) return;
       const auto behind_s = d->progress.behind_for_s(d->now_s());
       if (!d->between.empty() && d->between_subscriptions.empty() && behind_s && *behind_s >= watch_between_after_s) {
         node.log().info("frames have not got through for ", *behind_s, " s: watching the stages between too");
-        for (const auto& topic : d->between) d->between_subscriptions.push_back(watcher(topic)(node, topic, d));
+        for (const auto& topic : d->between) d->between_subscriptions.push_back(watcher_for(topic)(node, topic, d));
       } else if (!d->between_subscriptions.empty() && (!behind_s || *behind_s < watch_between_after_s / 2)) {
         // Through again (a held stall healed): back to the rules' topics alone.
         for (auto& s : d->between_subscriptions) node.unsubscribe(s);
