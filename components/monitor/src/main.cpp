@@ -144,7 +144,6 @@ void print_list(const std::vector<EndpointInfo>& endpoints, const std::string& s
   std::cout.flush();
 }
 
-/// Waits until a remote publisher of `topic` is known and returns it.
 /// A secured list after --wait: a participant whose DDS Security handshake is still under way shows
 /// no endpoint and "NOT authenticated". Under load a handshake took longer than the 6 s a test gave
 /// it (the others had finished), so the list waits for those still pending, at most
@@ -167,6 +166,7 @@ void wait_for_handshakes(Node& node) {
   std::this_thread::sleep_for(std::chrono::seconds(1));
 }
 
+/// Waits until a remote publisher of `topic` is known and returns it.
 std::optional<EndpointInfo> find_publisher(Node& node, const std::string& topic, double wait_s) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(wait_s);
   while (node.ok()) {
@@ -256,8 +256,8 @@ int main(int argc, char** argv) {
         }
         if (o.command == "list" || o.command == "nodes") {
           std::this_thread::sleep_for(std::chrono::duration<double>(o.wait_s));
-          if (o.command == "list") wait_for_handshakes(node);
           if (o.command == "list") {
+            wait_for_handshakes(node);
             print_list(node.endpoints(), node.name());
             print_participants(node.participants());
           } else {

@@ -185,7 +185,7 @@ int main(int argc, char** argv) {
   options.heartbeat = false;  // the heartbeat decodes diagnostics; the recorder takes them as bytes
   options.interface = declared_topics();
   // Outside lockstep's window: a descheduled recorder must not lose what comes meanwhile.
-  options.deep_receive_buffers();
+  options.deep_receive_buffers = true;
   options.command_line = [&](CLI::App& app) {
     app.add_option("-o,--output", output_flag, "the MCAP file (overrides output)");
     app.add_option("--topics", topics_flag, "ROS topic patterns (overrides topics): /conbe/emotion '/conbe/features/*'");

@@ -138,13 +138,13 @@ struct Replay {
     }
   }
 
-  /// Whether an item may go now: its time on the `stamp_ns` axis (pacing), the lockstep window,
-  /// the steps asked for. `lockstep_frame`: it is one of the lockstep camera's frames.
   /// Real time and scaled: when the frame of `stamp_ns` goes (the first frame went at `start`).
   [[nodiscard]] Clock::time_point due(int64_t stamp_ns) const {
     return conbe::replay::due_time(start, *first_stamp_ns, stamp_ns, speed);
   }
 
+  /// Whether an item may go now: its time on the `stamp_ns` axis (pacing), the lockstep window,
+  /// the steps asked for. `lockstep_frame`: it is one of the lockstep camera's frames.
   bool may_go(int64_t stamp_ns, bool lockstep_frame) {
     if (!first_stamp_ns) first_stamp_ns = stamp_ns;
     switch (mode) {

@@ -27,6 +27,11 @@ constexpr const char* kServerGuidPrefix = "44.53.00.5f.45.50.52.4f.53.49.4d.41";
 // Initial peers: the unicast discovery ports of participant ids 0..kPeerParticipants-1 (RTPS port
 // mapping PB + DG * domain + d1 + PG * id = 7400 + 250 d + 10 + 2 id).
 constexpr int kPeerParticipants = 24;
+// NodeOptions::deep_receive_buffers: a shared-memory port of 8192 messages (Fast DDS: 512) and
+// reader histories of at least 2048 samples (the QoS's: 32). A recorder stopped 0.3 s in a lockstep
+// run lost nothing with them (4 runs); 0.5 s, nothing in 3 runs of 4.
+constexpr uint32_t kDeepPortQueueMessages = 8192;
+constexpr int32_t kDeepReaderDepth = 2048;
 
 rtps::Locator_t udp_locator(const std::string& address, uint32_t port) {
   rtps::Locator_t loc;
@@ -37,7 +42,8 @@ rtps::Locator_t udp_locator(const std::string& address, uint32_t port) {
 }
 
 dds::DomainParticipantQos participant_qos(const std::string& name, const DdsConfig& config, bool observer,
-                                          const ParticipantRecord& self, const std::optional<SecurityConfig>& security) {
+                                          ReceiveBuffers buffers, const ParticipantRecord& self,
+                                          const std::optional<SecurityConfig>& security) {
   dds::DomainParticipantQos qos = dds::PARTICIPANT_QOS_DEFAULT;
   qos.name(name);
   auto& announced = qos.properties().properties();
@@ -64,7 +70,7 @@ dds::DomainParticipantQos participant_qos(const std::string& name, const DdsConf
   qos.transport().user_transports.push_back(udp);
   if (config.shared_memory) {
     auto shm = std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>();
-    if (config.shm_port_queue_messages > 0) shm->port_queue_capacity(config.shm_port_queue_messages);
+    if (buffers == ReceiveBuffers::Deep) shm->port_queue_capacity(kDeepPortQueueMessages);
     qos.transport().user_transports.push_back(shm);
   }
 
@@ -134,15 +140,16 @@ template <class EntityQos> void apply_common(EntityQos& q, Qos qos) {
 
 }  // namespace
 
-DdsEntities::DdsEntities(const std::string& name, const DdsConfig& config, bool observer, const ParticipantRecord& self,
+DdsEntities::DdsEntities(const std::string& name, const DdsConfig& config, bool observer, ReceiveBuffers buffers,
+                         const ParticipantRecord& self,
                          const std::optional<SecurityConfig>& security, dds::DomainParticipantListener* listener)
-    : security_(security), min_reader_depth_(config.min_reader_depth) {
+    : security_(security), min_reader_depth_(buffers == ReceiveBuffers::Deep ? kDeepReaderDepth : 0) {
   auto* factory = dds::DomainParticipantFactory::get_instance();
   // Not on a dead process's shared-memory ports, which live peers may still write into unlinked
   // files (zombie_port_guard.hpp): held while the participant opens its ports.
   std::optional<ZombiePortGuard> guard;
   if (config.shared_memory) guard.emplace();
-  participant_ = factory->create_participant(config.domain_id, participant_qos(name, config, observer, self, security),
+  participant_ = factory->create_participant(config.domain_id, participant_qos(name, config, observer, buffers, self, security),
                                              listener,
                                              // Every reader's and writer's matches (the pairing watch's endpoint
                                              // pairs): their own listeners take data_available only.

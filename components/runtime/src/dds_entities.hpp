@@ -30,13 +30,17 @@ namespace conbe::rt::detail {
 /// Depth of the pipeline topics' history (see qos.hpp); lockstep replay keeps fewer frames in flight.
 inline constexpr int kPipelineDepth = 32;
 
+/// Fast DDS's receive buffers, or deeper ones (NodeOptions::deep_receive_buffers; sizes in the .cpp).
+enum class ReceiveBuffers { Default, Deep };
+
 class DdsEntities {
  public:
   /// With `security`, the participant authenticates with its enclave and is access-controlled;
   /// a participant or entity the plugins refuse throws ConfigError naming the enclave.
   /// `self`: what the participant announces of itself (conbe.host, conbe.pid, conbe.restartable,
   /// conbe.started_ns), for the peers' DiscoveryGraph and PairingWatch.
-  DdsEntities(const std::string& name, const DdsConfig& config, bool observer, const ParticipantRecord& self,
+  DdsEntities(const std::string& name, const DdsConfig& config, bool observer, ReceiveBuffers buffers,
+              const ParticipantRecord& self,
               const std::optional<SecurityConfig>& security, eprosima::fastdds::dds::DomainParticipantListener* listener);
   ~DdsEntities();  // deletes every entity
   DdsEntities(const DdsEntities&) = delete;
@@ -63,7 +67,7 @@ class DdsEntities {
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
   std::map<std::string, bool> raw_types_;  // type name -> registered as bytes
   std::optional<SecurityConfig> security_;
-  int32_t min_reader_depth_ = 0;  // DdsConfig::min_reader_depth
+  int32_t min_reader_depth_ = 0;  // every reader's history at least this deep (deep_receive_buffers)
 };
 
 }  // namespace conbe::rt::detail

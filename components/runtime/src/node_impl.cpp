@@ -47,8 +47,6 @@ NodeImpl::NodeImpl(std::string name, Parameters params, int argc, char** argv, c
   NodeCommandLine cli = parse_node_command_line(name_, params_, argc, argv, options_);
   declared_ = std::move(cli.declared);
   dds_config_ = DdsConfig::load(cli.dds_file);
-  dds_config_.shm_port_queue_messages = options_.receive_queue_messages;
-  dds_config_.min_reader_depth = options_.reader_history_depth;
   const auto security = SecurityConfig::from_environment(cli.enclave, log_);
   secured_ = security.has_value();
   self_.name = name_;
@@ -88,7 +86,9 @@ NodeImpl::NodeImpl(std::string name, Parameters params, int argc, char** argv, c
   // The spin thread looks at every change: Node::on_graph_change, and the heartbeat on a change of pairs.
   graph_.set_on_change([this] { executor_.wake(); });
   try {
-    dds_ = std::make_unique<DdsEntities>(name_, dds_config_, options_.observer, self_, security, &discovery_);
+    dds_ = std::make_unique<DdsEntities>(
+        name_, dds_config_, options_.observer,
+        options_.deep_receive_buffers ? ReceiveBuffers::Deep : ReceiveBuffers::Default, self_, security, &discovery_);
     created_at_ = std::chrono::steady_clock::now();
     if (security) log_.info("secured: enclave '", security->enclave, "' of keystore ", security->keystore);
     graph_writer_ = make_dds_writer("ros_discovery_info", Qos::State,

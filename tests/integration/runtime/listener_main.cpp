@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
   // Read before the node is made, which sizes its buffers; declared so that the command line takes it.
   auto options = conbe::rt::with_interface({}, declared_topics());
   if (std::any_of(argv + 1, argv + argc, [](const char* a) { return std::string(a) == "--deep-receive-buffers"; }))
-    options.deep_receive_buffers();
+    options.deep_receive_buffers = true;
   options.command_line = [](CLI::App& app) { app.add_flag("--deep-receive-buffers")->description("buffer as conbe-record does"); };
   params.text("hang_file", std::string(), "while this file exists the subscription callback blocks")
       .flag("hang_in_timer", false, "block in a timer on the spin thread instead: the DDS threads keep receiving");

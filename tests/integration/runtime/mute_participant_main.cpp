@@ -51,7 +51,8 @@ int main(int argc, char** argv) {
   self.pid = static_cast<long>(getpid());
   self.started_ns = conbe::rt::wall_clock_ns();
   eprosima::fastdds::dds::DomainParticipantListener no_listener;
-  conbe::rt::detail::DdsEntities entities(self.name, conbe::rt::DdsConfig::load(""), false, self, std::nullopt,
+  conbe::rt::detail::DdsEntities entities(self.name, conbe::rt::DdsConfig::load(""), false,
+                                          conbe::rt::detail::ReceiveBuffers::Default, self, std::nullopt,
                                           &no_listener);
   eprosima::fastdds::dds::DataWriter* heartbeat = nullptr;
   diagnostic_msgs::msg::DiagnosticArray array;

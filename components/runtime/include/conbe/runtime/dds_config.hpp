@@ -14,7 +14,6 @@
 //                                 nothing leaves this machine, nothing from another host is heard
 //                                 (like ROS_LOCALHOST_ONLY; $ROS_LOCALHOST_ONLY=1 sets it too)
 
-#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -29,13 +28,6 @@ struct DdsConfig {
   std::string server_address;           // IPv4
   int server_port = 11811;
   bool shared_memory = true;
-  /// Messages the shared-memory port this participant listens on holds before its peers' writes
-  /// to it are dropped (and repaired only while the writers' histories still hold them); 0: Fast
-  /// DDS's 512. Set by the component (NodeOptions::receive_queue_messages), not by the file.
-  uint32_t shm_port_queue_messages = 0;
-  /// Every reader keeps at least this many samples (0: its QoS's depth). Set by the component
-  /// (NodeOptions::reader_history_depth), not by the file.
-  int32_t min_reader_depth = 0;
   std::vector<std::string> interfaces;  // IPv4 addresses of local interfaces to use
   bool localhost_only = false;
 

@@ -149,21 +149,12 @@ struct NodeOptions {
   /// reports in its heartbeat (subscribes /diagnostics; components/runtime/src/pairing_gate.hpp).
   /// Replay, so that no frame is played into a pair that is not there, wherever it is.
   bool gates_pairing = false;
-  /// How many messages its shared-memory receive port holds while its receive thread is not
-  /// scheduled (0: Fast DDS's 512); beyond, a writer's message is dropped and repaired only while
-  /// the writer's keep-last history still holds it.
-  uint32_t receive_queue_messages = 0;
-  /// Every reader's history holds at least this many samples (0: its QoS's depth, 32 for Pipeline).
-  /// The receive thread takes up a burst faster than the spin thread takes from the history: what
-  /// does not fit is overwritten (counted as skipped).
-  int32_t reader_history_depth = 0;
-  /// Both, for a reader outside lockstep's flow control that must not lose a sample while it is
-  /// descheduled (conbe-record). A recorder not scheduled for 0.2 s lost ~50 samples of each topic
-  /// at lockstep's rate with the defaults; with these, none in 0.3 s gaps, most 0.5 s ones too.
-  void deep_receive_buffers() {
-    receive_queue_messages = 8192;
-    reader_history_depth = 2048;
-  }
+  /// A shared-memory receive port and reader histories deep enough for a reader outside lockstep's
+  /// flow control that must not lose a sample while it is descheduled (conbe-record; sizes in
+  /// dds_entities.cpp). With Fast DDS's port (512 messages) and the QoS's depths (32), a recorder
+  /// not scheduled for 0.2 s lost ~50 samples of each topic at lockstep's rate; with these, none in
+  /// 0.3 s gaps, most 0.5 s ones too.
+  bool deep_receive_buffers = false;
   /// The component's declared topics (interface.hpp): a publisher or subscription it does not
   /// declare is an InterfaceError; --help lists them, --interface prints them. None: unchecked
   /// (test rigs and benchmarks that make a Node themselves).
