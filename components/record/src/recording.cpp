@@ -39,10 +39,10 @@ bool Recording::offer(uint16_t channel_id, uint64_t log_time_ns, uint64_t publis
       return false;
     }
     std::vector<uint8_t> buffer;
-    if (!spare_.empty()) {
-      buffer = std::move(spare_.back());
-      spare_.pop_back();
-      spare_bytes_ -= buffer.capacity();
+    if (const auto fits = spare_.lower_bound(data.size()); fits != spare_.end()) {
+      buffer = std::move(fits->second);
+      spare_bytes_ -= fits->first;
+      spare_.erase(fits);
     }
     buffer.assign(data.begin(), data.end());
     queued_bytes_ += data.size();
@@ -65,7 +65,7 @@ void Recording::run() {
       for (auto& m : batch) {
         if (spare_bytes_ + m.data.capacity() > options_.queue_bytes) break;
         spare_bytes_ += m.data.capacity();
-        spare_.push_back(std::move(m.data));
+        spare_.emplace(m.data.capacity(), std::move(m.data));
       }
       batch.clear();
       queue_cv_.wait_for(lock, options_.chunk_interval / 4, [this] {

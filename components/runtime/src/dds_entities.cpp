@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <optional>
 #include <stdexcept>
 
@@ -32,6 +33,17 @@ constexpr int kPeerParticipants = 24;
 // run lost nothing with them (4 runs); 0.5 s, nothing in 3 runs of 4.
 constexpr uint32_t kDeepPortQueueMessages = 8192;
 constexpr int32_t kDeepReaderDepth = 2048;
+// Reliable writers. Fast DDS piggybacks a heartbeat on every sample once a keep-last history is full
+// (every sample here, after the first few), and every reliable reader answers each heartbeat with an
+// ACKNACK, a wake-up on both sides: on the sim robot that was 830 heartbeats and 680 ACKNACKs a
+// second for 1340 samples (uprobes on libfastrtps, docs/performance.md). Without the piggyback, a
+// writer with samples not yet acknowledged sends one heartbeat a period. The period bounds how soon a
+// lost sample is repaired (over shared memory a sample is lost only when a reader's port overflows)
+// and how long a component that stops waits for its last samples to be acknowledged.
+constexpr std::chrono::milliseconds kHeartbeatPeriod{250};
+// /diagnostics keeps the piggyback (one sample a second per component): a component's final status,
+// sent as it stops, is acknowledged at once instead of a period later (NodeImpl::publish_final_diagnostics).
+constexpr std::chrono::milliseconds kDiagnosticsHeartbeatPeriod{100};
 
 rtps::Locator_t udp_locator(const std::string& address, uint32_t port) {
   rtps::Locator_t loc;
@@ -207,8 +219,12 @@ dds::DataWriter* DdsEntities::create_writer(const std::string& dds_topic, Qos qo
   std::lock_guard lock(mutex_);
   dds::DataWriterQos wq = dds::DATAWRITER_QOS_DEFAULT;
   apply_common(wq, qos);
-  // Repair lost samples quickly: a heartbeat every 100 ms instead of Fast DDS's 3 s.
-  wq.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 100'000'000);
+  // Heartbeats every 250 ms (Fast DDS: 3 s) and none piggybacked, but for /diagnostics (kHeartbeatPeriod).
+  auto& reliable = wq.reliable_writer_qos();
+  const bool diagnostics = qos == Qos::Diagnostics;
+  const auto period = diagnostics ? kDiagnosticsHeartbeatPeriod : kHeartbeatPeriod;
+  reliable.times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, static_cast<uint32_t>(period.count() * 1'000'000));
+  reliable.disable_heartbeat_piggyback = !diagnostics;
   dds::DataWriter* w = publisher_->create_datawriter(topic(dds_topic, type), wq);
   if (!w) refused("a writer", dds_topic);
   return w;

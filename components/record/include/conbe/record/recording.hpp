@@ -76,7 +76,9 @@ class Recording {
   std::condition_variable queue_cv_;
   std::deque<Queued> queue_;
   uint64_t queued_bytes_ = 0;
-  std::vector<std::vector<uint8_t>> spare_;  // written buffers, for offer() to reuse
+  // Written buffers by capacity, for offer() to reuse: a message takes the smallest that holds it, so
+  // an image is not copied into a buffer grown from a small message's (an allocation and fresh pages).
+  std::multimap<size_t, std::vector<uint8_t>> spare_;
   uint64_t spare_bytes_ = 0;
   uint64_t dropped_ = 0;
   bool stopping_ = false;
