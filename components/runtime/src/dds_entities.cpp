@@ -219,6 +219,12 @@ dds::DataWriter* DdsEntities::create_writer(const std::string& dds_topic, Qos qo
   std::lock_guard lock(mutex_);
   dds::DataWriterQos wq = dds::DATAWRITER_QOS_DEFAULT;
   apply_common(wq, qos);
+  // Sensor writers offer reliability, which their best-effort readers do not ask for (they still get
+  // best effort: no heartbeat, no repair). Fast DDS 2.9.1's best-effort writers do not drop a reader's
+  // UDP locators when it has shared memory: every image went to a reader on the same host twice,
+  // over shared memory and over UDP loopback in 64 KB fragments (strace of conbe-record: 59 eyes/image
+  // fragments a second; /work/repro/udp_sizes.sh). Its reliable writers do drop them.
+  if (qos == Qos::Sensor) wq.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
   // Heartbeats every 250 ms (Fast DDS: 3 s) and none piggybacked, but for /diagnostics (kHeartbeatPeriod).
   auto& reliable = wq.reliable_writer_qos();
   const bool diagnostics = qos == Qos::Diagnostics;

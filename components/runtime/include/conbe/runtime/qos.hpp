@@ -11,7 +11,9 @@
 //                (keep-last `pipeline_depth`), for a reader that must see each frame's (motion).
 //   Command      joint targets: reliable, keep-last 1, volatile; the watchdog is the hardware's.
 //   Diagnostics  reliable, keep-last 10, volatile.
-//   Sensor       images for monitoring: best-effort, keep-last 1.
+//   Sensor       images for monitoring: best-effort readers, keep-last 1. The writers offer
+//                reliability (Fast DDS 2.9.1 sends a best-effort writer's samples to a reader on the
+//                same host over both shared memory and UDP; see DdsEntities::create_writer).
 namespace conbe::rt {
 
 enum class Qos { Pipeline, State, StateAll, Command, Diagnostics, Sensor };
