@@ -593,11 +593,13 @@ TEST(HwBusWriters, TargetParticipantsNamesWhoMayCommand) {
 
 TEST(HwBusWriters, AFloodFromMotionIsRateLimitedAndItsNewestTargetsStillArrive) {
   BusRig rig(hw::Protocol::V1);
-  // A burst of 20000 in-limit targets as fast as the writer can (the flood was 10 kHz),
-  // against a limit of 500 a second with a burst of 50: whatever the machine's speed, most are
-  // refused by the gate before they reach the driver.
+  // 10000 in-limit targets at 10 kHz (the flood) for a second, against a limit of 500 a
+  // second with a burst of 50: most are refused by the gate before they reach the driver. Not all at
+  // once: the writer sees the hw's reader matched a moment before that reader has matched the writer,
+  // and what comes in that moment is dropped. A flood of 20000 as fast as the writer could went by
+  // within it once, and only 64 targets reached the gate (12 refused, 52 accepted).
   Process& hw = rig.start_hw({"watchdog_timeout_s:=1000"});
-  Process flood = targets_writer("motion", {"positions_rad:=[0.3]", "rate_hz:=0", "count:=20000"});
+  Process flood = targets_writer("motion", {"positions_rad:=[0.3]", "rate_hz:=10000", "count:=10000"});
   ASSERT_EQ(flood.wait(120s), 0) << flood.output();
   // Then motion at its own pace: its targets are taken (the flood's refusals do not block the writer).
   Process paced = targets_writer("motion", {"positions_rad:=[0.35]", "rate_hz:=30", "count:=60"});
