@@ -222,14 +222,13 @@ dds::DataWriter* DdsEntities::create_writer(const std::string& dds_topic, Qos qo
   // Sensor writers offer reliability, which their best-effort readers do not ask for (they still get
   // best effort: no heartbeat, no repair). Fast DDS 2.9.1's best-effort writers do not drop a reader's
   // UDP locators when it has shared memory: every image went to a reader on the same host twice,
-  // over shared memory and over UDP loopback in 64 KB fragments (strace of conbe-record: 59 eyes/image
-  // fragments a second; /work/repro/udp_sizes.sh). Its reliable writers do drop them.
+  // over shared memory and over UDP loopback in 64 KB fragments (59 eyes/image fragments a second into
+  // conbe-record; docs/performance.md, "Heartbeats"). Its reliable writers do drop them.
   if (qos == Qos::Sensor) wq.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
   // Heartbeats every 250 ms (Fast DDS: 3 s) and none piggybacked, but for /diagnostics (kHeartbeatPeriod).
   auto& reliable = wq.reliable_writer_qos();
   const bool diagnostics = qos == Qos::Diagnostics;
-  const auto period = diagnostics ? kDiagnosticsHeartbeatPeriod : kHeartbeatPeriod;
-  reliable.times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, static_cast<uint32_t>(period.count() * 1'000'000));
+  reliable.times.heartbeatPeriod = dds_duration(diagnostics ? kDiagnosticsHeartbeatPeriod : kHeartbeatPeriod);
   reliable.disable_heartbeat_piggyback = !diagnostics;
   dds::DataWriter* w = publisher_->create_datawriter(topic(dds_topic, type), wq);
   if (!w) refused("a writer", dds_topic);

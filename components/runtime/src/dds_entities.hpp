@@ -20,6 +20,9 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 
+#include <algorithm>
+#include <chrono>
+#include <cstdint>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -29,6 +32,12 @@ namespace conbe::rt::detail {
 
 /// Depth of the pipeline topics' history (see qos.hpp); lockstep replay keeps fewer frames in flight.
 inline constexpr int kPipelineDepth = 32;
+
+/// A duration as Fast DDS takes it (seconds and nanoseconds); a negative one as zero.
+[[nodiscard]] inline eprosima::fastrtps::Duration_t dds_duration(std::chrono::nanoseconds d) {
+  const int64_t ns = std::max<int64_t>(0, d.count());
+  return {static_cast<int32_t>(ns / 1'000'000'000), static_cast<uint32_t>(ns % 1'000'000'000)};
+}
 
 /// Fast DDS's receive buffers, or deeper ones (NodeOptions::deep_receive_buffers; sizes in the .cpp).
 enum class ReceiveBuffers { Default, Deep };

@@ -1,9 +1,9 @@
 #include "writer.hpp"
 
+#include "dds_entities.hpp"
+
 #include "conbe/runtime/node.hpp"
 #include "conbe/runtime/time.hpp"
-
-#include <algorithm>
 
 namespace conbe::rt::detail {
 
@@ -30,10 +30,7 @@ int WriterImpl::matched() const {
 }
 
 bool WriterImpl::wait_for_acknowledgments(std::chrono::nanoseconds timeout) const {
-  const auto ns = std::max<int64_t>(0, timeout.count());
-  return writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(static_cast<int32_t>(ns / 1'000'000'000),
-                                                                           static_cast<uint32_t>(ns % 1'000'000'000))) ==
-         ReturnCode_t::RETCODE_OK;
+  return writer_->wait_for_acknowledgments(dds_duration(timeout)) == ReturnCode_t::RETCODE_OK;
 }
 
 void WriterImpl::frame_published(int64_t source_publish_time_ns) {

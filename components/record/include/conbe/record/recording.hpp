@@ -3,8 +3,8 @@
 // counts), a writer thread puts them into the MCAP file chunk by chunk. A chunk is written when it is
 // full or `chunk_interval` has passed, so a SIGKILL loses at most that much (and what was queued).
 // Cheap per message, because a recorder runs beside the robot (docs/recording.md, measured): a
-// message is copied once, into a buffer recycled from the ones the writer has written (no
-// allocation, no page faults once warm), and the writer thread is woken by a quarter chunk of
+// message is copied once, into the smallest buffer recycled from the ones the writer has written
+// that holds it (once warm, no buffer is grown: no large allocation, no fresh pages), and the writer thread is woken by a quarter chunk of
 // queued bytes or every chunk_interval / 4, not by each message.
 
 #include "conbe/mcap/writer.hpp"
