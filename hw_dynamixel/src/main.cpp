@@ -264,7 +264,7 @@ int main(int argc, char** argv) {
                               std::to_string(hw::protocol_number(servos[k].model->protocol())) + ", but 'protocol' is " +
                               std::to_string(hw::protocol_number(protocol)));
     std::map<std::string, hw::JointLimits> limits;
-    if (const std::string f = p.get_string("joint_limits_file"); !f.empty()) limits = hw::load_joint_limits(p.resolve_path(f));
+    if (const std::string f = p.get_string("joint_limits_file"); !f.empty()) limits = hw::load_joint_limits(p.get_path("joint_limits_file"));
     for (const hw::ServoConfig& s : servos)
       if (!limits.empty() && !limits.count(s.joint))
         throw rt::ConfigError(p.file() + ": key 'servos': joint '" + s.joint + "' is not in " + p.get_string("joint_limits_file"));
@@ -315,7 +315,7 @@ int main(int argc, char** argv) {
                     " servos answer with the configured models; torque on, holding their present positions");
 
     if (const std::string f = p.get_string("latency_log"); !f.empty()) {
-      h.latency_csv.open(p.resolve_path(f));
+      h.latency_csv.open(p.get_path("latency_log"));
       if (!h.latency_csv) throw rt::ConfigError("latency_log: cannot write '" + f + "'");
       h.latency_csv << "frame_seq,source_publish_time_ns,write_time_ns\n";
       h.driver->on_latency_sample([&h](const hw::LatencySample& s) {

@@ -115,7 +115,7 @@ int main(int argc, char** argv) {
     br::ServerOptions so;
     so.address = p.get_string("bind_address");
     so.port = static_cast<uint16_t>(p.get_int("bind_port"));
-    so.dashboard_dir = p.get_string("dashboard_dir").empty() ? default_dashboard_dir() : p.resolve_path(p.get_string("dashboard_dir"));
+    so.dashboard_dir = p.get_string("dashboard_dir").empty() ? default_dashboard_dir() : p.get_path("dashboard_dir");
     so.max_clients = static_cast<size_t>(p.get_int("max_clients"));
     so.max_message_bytes = static_cast<size_t>(p.get_int("max_message_bytes"));
     so.socket_buffer_bytes = static_cast<size_t>(p.get_int("socket_buffer_bytes"));

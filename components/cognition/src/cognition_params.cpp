@@ -59,10 +59,10 @@ void declare_cognition_parameters(rt::Parameters& p) {
 
 CognitionSettings read_cognition_settings(const rt::Parameters& p) {
   CognitionSettings s;
-  s.behavior_patterns = p.resolve_path(p.get_string("behavior_patterns"));
-  s.emotion_patterns = p.resolve_path(p.get_string("emotion_patterns"));
-  s.behavior_map_file = p.resolve_path(p.get_string("behavior_map_file"));
-  s.emotion_map_file = p.resolve_path(p.get_string("emotion_map_file"));
+  s.behavior_patterns = p.get_path("behavior_patterns");
+  s.emotion_patterns = p.get_path("emotion_patterns");
+  s.behavior_map_file = p.get_path("behavior_map_file");
+  s.emotion_map_file = p.get_path("emotion_map_file");
   if (s.behavior_map_file.empty() != s.emotion_map_file.empty())
     throw rt::ConfigError("parameters 'behavior_map_file' and 'emotion_map_file': give both or neither");
   s.map.rows = static_cast<std::size_t>(p.get_int("map_rows"));

@@ -167,7 +167,7 @@ int main(int argc, char** argv) {
         ce::EyeRenderer(static_cast<int>(pr.get_int("eye_width_px")), static_cast<int>(pr.get_int("eye_height_px"))),
         node.publisher<sensor_msgs::msg::Image>("eyes/image", conbe::rt::Qos::Sensor),
         read_windows(pr.get_section("windows")), pr.get_bool("display"), {}, {}, {}, {}, 0,
-        pr.resolve_path(pr.get_string("snapshot_dir")), std::nullopt});
+        pr.get_path("snapshot_dir"), std::nullopt});
     if (!p->snapshot_dir.empty()) std::filesystem::create_directories(p->snapshot_dir);
     if (p->display || !p->snapshot_dir.empty()) p->gui = ce::load_eye_gui();
     if (p->display) {

@@ -106,7 +106,7 @@ std::vector<JointLimit> load_joints(const std::string& path) {
 
 MotionConfig motion_config(const rt::Parameters& params) {
   MotionConfig c = MotionConfig::defaults();
-  const std::string joints_path = params.resolve_path(params.get_string("joints_file"));
+  const std::string joints_path = params.get_path("joints_file");
   const auto joints = load_joints(joints_path);
   try {
     c.arm_joints = select_joints(joints, MotionConfig::arm_joint_names());

@@ -371,7 +371,7 @@ conbe::rt::Interface declared_topics(const RecordingChoice& played, bool plays_a
   declared.placeholder("cameras", [played](const conbe::rt::Parameters& p) {
     if (!p.get_strings("cameras").empty() || played(p) || p.get_string("dataset").empty()) return p.get_strings("cameras");
     std::vector<std::string> cameras;
-    for (const auto& c : conbe::dataset::load_manifest(p.resolve_path(p.get_string("dataset"))).cameras) cameras.push_back(c.name);
+    for (const auto& c : conbe::dataset::load_manifest(p.get_path("dataset")).cameras) cameras.push_back(c.name);
     return cameras;
   });
   // A recording's inputs are the cameras' features (what the policy grants; --all is not secured).
@@ -463,7 +463,7 @@ int main(int argc, char** argv) {
     if (!all_file.empty()) return PlayedRecording{all_file, topics_flag};
     if (!inputs_file.empty()) return PlayedRecording{inputs_file, topics_flag.empty() ? p.get_strings("input_topics") : topics_flag};
     if (p.get_string("recording").empty()) return std::nullopt;
-    return PlayedRecording{p.resolve_path(p.get_string("recording")),
+    return PlayedRecording{p.get_path("recording"),
                            topics_flag.empty() ? p.get_strings("input_topics") : topics_flag};
   };
   options.interface = declared_topics(played_recording, plays_all);
@@ -501,9 +501,9 @@ int main(int argc, char** argv) {
         throw conbe::rt::ConfigError("lockstep: the recording's input topics have no features/" + p.get_string("lockstep_camera"));
     } else {
       if (p.get_string("dataset").empty()) throw conbe::rt::ConfigError("parameter 'dataset': a dataset (or a recording) is needed");
-      const auto manifest = conbe::dataset::load_manifest(p.resolve_path(p.get_string("dataset")));
+      const auto manifest = conbe::dataset::load_manifest(p.get_path("dataset"));
       const std::string vision_file = p.get_string("vision_config");
-      const auto vision = conbe::vision::load_vision_config_file(vision_file.empty() ? "" : p.resolve_path(vision_file));
+      const auto vision = conbe::vision::load_vision_config_file(vision_file.empty() ? "" : p.get_path("vision_config"));
       r->player = std::make_unique<conbe::replay::DatasetPlayer>(
           manifest, p.get_strings("cameras"), vision, p.get_bool("loop"), p.get_int("max_image_pixels"),
           conbe::vision::parse_frame_decode(p.get_string("decode")).value());  // a choice, checked at load
@@ -511,7 +511,7 @@ int main(int argc, char** argv) {
         node.log().info("camera ", r->player->camera(i).name, ": frames decoded ", r->player->decoding(i));
       r->dataset_name = "'" + manifest.name + "' (" + manifest.folder + ")";
       if (const std::string f = p.get_string("state_file"); !f.empty()) {
-        r->position_file = p.resolve_path(f);
+        r->position_file = p.get_path("state_file");
         position_file = r->position_file;
         // A restart (the launcher's, after a crash): the stream's time goes on, it does not start again.
         if (const auto last = conbe::replay::read_stream_position(r->position_file)) {
@@ -567,7 +567,7 @@ int main(int argc, char** argv) {
     for (const auto& topic : p.get_strings("graph_topics")) graph.push_back(topic);
     if (!all) {
       if (const std::string f = p.get_string("graph_file"); !f.empty())
-        for (const auto& topic : launch_graph_topics(p.resolve_path(f)))
+        for (const auto& topic : launch_graph_topics(p.get_path("graph_file")))
           if (std::find(graph.begin(), graph.end(), topic) == graph.end()) graph.push_back(topic);
     }
     bool every_pair_matched = false;  // the pairing gate passed (Node::wait_until_paired)

@@ -227,16 +227,16 @@ int main(int argc, char** argv) {
     auto run = std::make_shared<ReportRun>();
     run->node = &node;
     if (p.get_string("dataset").empty()) throw conbe::rt::ConfigError("parameter 'dataset': a dataset is needed");
-    const fs::path dataset = fs::absolute(p.resolve_path(p.get_string("dataset")));
+    const fs::path dataset = fs::absolute(p.get_path("dataset"));
     if (!fs::exists(dataset)) throw conbe::rt::ConfigError("parameter 'dataset': no such file or folder: " + dataset.string());
     const std::string mode = p.get_string("mode");
-    run->output_dir = fs::absolute(p.resolve_path(p.get_string("output_dir")));
+    run->output_dir = fs::absolute(p.get_path("output_dir"));
     fs::create_directories(run->output_dir / "logs");
     run->title = p.get_string("title").empty() ? dataset.filename().string() + " (" + mode + ")" : p.get_string("title");
     run->plot_width_px = static_cast<int>(p.get_int("plot_width_px"));
     run->phases = read_phases(dataset, p.get_string("lockstep_camera"), p.get_bool("ground_truth"));
     const std::string bin_dir = p.get_string("bin_dir").empty() ? self_dir() : p.get_string("bin_dir");
-    const std::string launch_file = fs::absolute(p.resolve_path(p.get_string("launch_file"))).string();
+    const std::string launch_file = fs::absolute(p.get_path("launch_file")).string();
     if (!fs::exists(launch_file)) throw conbe::rt::ConfigError("parameter 'launch_file': no such file: " + launch_file);
 
     using namespace conbe_msgs::msg;

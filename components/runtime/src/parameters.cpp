@@ -105,6 +105,7 @@ void Parameters::load(const std::string& file, const std::vector<std::string>& o
   file_ = file;
   values_.clear();
   sections_.clear();
+  from_command_line_.clear();
 
   // Each source is a map of name -> value; later sources win.
   std::vector<ConfigNode> sources;
@@ -145,6 +146,7 @@ void Parameters::load(const std::string& file, const std::vector<std::string>& o
       }
       continue;
     }
+    if (file.empty() || from != &sources.front()) from_command_line_.insert(s.name);
     const ConfigNode node = from->child(s.name);
     auto check_range = [&](double v) {
       if ((s.min && v < *s.min) || (s.max && v > *s.max)) {
@@ -227,8 +229,10 @@ ConfigNode Parameters::get_section(const std::string& name) const {
   return it->second;
 }
 
-std::string Parameters::resolve_path(const std::string& path) const {
-  if (path.empty() || std::filesystem::path(path).is_absolute() || file_.empty()) return path;
+std::string Parameters::get_path(const std::string& name) const {
+  const std::string& path = get_string(name);
+  if (path.empty() || std::filesystem::path(path).is_absolute() || file_.empty() || from_command_line_.count(name))
+    return path;
   return (std::filesystem::path(file_).parent_path() / path).lexically_normal().string();
 }
 

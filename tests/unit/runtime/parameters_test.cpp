@@ -49,7 +49,7 @@ TEST(Parameters, LoadsValuesDefaultsAndOverrides) {
   EXPECT_EQ(p.get_string("dataset"), "data/c1");
   EXPECT_EQ(p.get_doubles("gains"), (std::vector<double>{1, 2}));
   EXPECT_EQ(p.get_section("joints").elements().size(), 1u);
-  EXPECT_EQ(p.resolve_path(p.get_string("dataset")), dir.path() + "/data/c1");
+  EXPECT_EQ(p.get_path("dataset"), dir.path() + "/data/c1");
 }
 
 TEST(Parameters, CommandLineOverridesTheFile) {
@@ -58,7 +58,23 @@ TEST(Parameters, CommandLineOverridesTheFile) {
   Parameters p = declared();
   p.load(file, {"omega_n:=7", "dataset:=/abs/b"});
   EXPECT_DOUBLE_EQ(p.get_double("omega_n"), 7.0);
-  EXPECT_EQ(p.resolve_path(p.get_string("dataset")), "/abs/b");
+  EXPECT_EQ(p.get_path("dataset"), "/abs/b");
+}
+
+// `conbe-launch bringup/sim.yaml dataset:=build/datasets/condition1` from the source folder: a
+// relative path typed on the command line means the working directory, not the parameter file's.
+TEST(Parameters, ARelativePathResolvesWhereItWasWritten) {
+  conbe::testing::TempDir dir;
+  const std::string file = dir.write("config/p.yaml", "dataset: ../data/c1\nvision: v.yaml\n");
+  Parameters p;
+  p.text("dataset", std::string(""), "a folder").text("vision", std::string(""), "a file");
+  p.load(file, {"dataset:=build/datasets/condition1"});
+  EXPECT_EQ(p.get_path("dataset"), "build/datasets/condition1");
+  EXPECT_EQ(p.get_path("vision"), dir.path() + "/config/v.yaml");
+  p.load(file);
+  EXPECT_EQ(p.get_path("dataset"), dir.path() + "/data/c1");
+  p.load("", {"vision:=v.yaml"});
+  EXPECT_EQ(p.get_path("vision"), "v.yaml");
 }
 
 TEST(Parameters, MalformedYamlNamesFileAndLine) {

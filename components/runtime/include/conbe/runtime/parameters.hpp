@@ -7,6 +7,7 @@
 
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <variant>
 #include <vector>
@@ -63,10 +64,12 @@ class Parameters {
   [[nodiscard]] const std::vector<std::string>& get_strings(const std::string& name) const;
   [[nodiscard]] ConfigNode get_section(const std::string& name) const;
 
-  /// The file the values came from ("" for defaults only); relative paths inside a parameter file
-  /// are resolved against its folder with resolve_path.
+  /// The file the values came from ("" for defaults only).
   [[nodiscard]] const std::string& file() const { return file_; }
-  [[nodiscard]] std::string resolve_path(const std::string& path) const;
+  /// A string parameter that names a file or folder, resolved where its value was written: a
+  /// relative path from the parameter file against that file's folder, one from the command line
+  /// (`dataset:=build/datasets/condition1`) against the working directory, as a shell user means it.
+  [[nodiscard]] std::string get_path(const std::string& name) const;
 
   /// A human-readable table of the declarations, for --help.
   [[nodiscard]] std::string describe() const;
@@ -78,6 +81,7 @@ class Parameters {
   std::vector<ParamSpec> specs_;
   std::map<std::string, ParamValue> values_;
   std::map<std::string, ConfigNode> sections_;
+  std::set<std::string> from_command_line_;  // names whose value an override gave
   std::string file_;
 };
 
