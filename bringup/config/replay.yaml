@@ -16,3 +16,4 @@ settle_s: 1.0                 # s; after discovery shows the graph, time for the
 wait_timeout_s: 20.0          # s; lockstep exits non-zero if the pipeline is not connected by then
 end_timeout_s: 10.0           # s; how long to wait for the last frame to come out of the pipeline
 progress: true                # a progress line on stderr when it is a terminal
+read_ahead: 2                 # frames; each camera decodes ahead on its own thread (nice +5); 0: on the spin thread when due

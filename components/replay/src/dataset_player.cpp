@@ -9,7 +9,7 @@ using conbe::dataset::FrameStatus;
 
 DatasetPlayer::DatasetPlayer(const conbe::dataset::Manifest& manifest, const std::vector<std::string>& cameras,
                              const conbe::vision::VisionConfig& vision, bool loop, int64_t max_pixels,
-                             conbe::vision::FrameDecode decode)
+                             conbe::vision::FrameDecode decode, std::size_t read_ahead)
     : loop_(loop) {
   for (const auto& name : cameras) {
     const bool known = std::any_of(manifest.cameras.begin(), manifest.cameras.end(), [&](const auto& c) { return c.name == name; });
@@ -18,8 +18,10 @@ DatasetPlayer::DatasetPlayer(const conbe::dataset::Manifest& manifest, const std
   for (const auto& c : manifest.cameras) {
     if (!cameras.empty() && std::find(cameras.begin(), cameras.end(), c.name) == cameras.end()) continue;
     Stream s;
-    s.source = std::make_unique<conbe::dataset::FrameSource>(manifest, c, max_pixels, decode,
-                                                             conbe::vision::ImageSize{vision.width_px, vision.height_px});
+    s.frames = std::make_unique<DecodeAhead>(
+        std::make_unique<conbe::dataset::FrameSource>(manifest, c, max_pixels, decode,
+                                                      conbe::vision::ImageSize{vision.width_px, vision.height_px}),
+        read_ahead);
     s.processor = std::make_unique<conbe::vision::CameraFrameProcessor>(c.name, c.frame_id, vision);
     streams_.push_back(std::move(s));
     if (frames_per_pass_ >= 0) frames_per_pass_ = c.frames >= 0 ? frames_per_pass_ + c.frames : -1;
@@ -31,19 +33,20 @@ DatasetPlayer::DatasetPlayer(const conbe::dataset::Manifest& manifest, const std
 
 void DatasetPlayer::fill(Stream& s, std::size_t index) {
   if (s.pending || s.ended) return;
-  PlayedFrame f;
-  f.camera = index;
-  uint64_t seq = 0;
-  f.status = s.source->next(s.image, seq);
-  if (f.status == FrameStatus::End) {
+  DecodedFrame d = s.frames->take();
+  if (d.status == FrameStatus::End) {
     s.ended = true;
     return;
   }
+  PlayedFrame f;
+  f.camera = index;
+  f.status = d.status;
   ++s.frames_seen;
-  f.seq = seq + s.seq_offset;
-  f.stamp_ns = s.source->stream().stamp_ns(seq) + stamp_offset_ns_;
-  f.problem = s.source->last_problem();
+  f.seq = d.seq + s.seq_offset;
+  f.stamp_ns = s.frames->stream().stamp_ns(d.seq) + stamp_offset_ns_;
+  f.problem = std::move(d.problem);
   s.pending = std::move(f);
+  s.pending_image = std::move(d.bgr);
 }
 
 bool DatasetPlayer::restart() {
@@ -51,7 +54,7 @@ bool DatasetPlayer::restart() {
   int64_t pass_ns = 0;
   for (auto& s : streams_) {
     if (s.frames_seen == 0) return false;  // a camera with no frames at all: nothing to loop
-    const auto& c = s.source->stream();
+    const auto& c = s.frames->stream();
     pass_ns = std::max(pass_ns, c.stamp_ns(s.frames_seen) - c.start_stamp_ns);
   }
   stamp_offset_ns_ += pass_ns;
@@ -60,7 +63,7 @@ bool DatasetPlayer::restart() {
     s.seq_offset += s.frames_seen;
     s.frames_seen = 0;
     s.ended = false;
-    s.source->rewind();
+    s.frames->rewind();
     s.processor->reset();
     fill(s, i);
   }
@@ -73,14 +76,14 @@ void DatasetPlayer::continue_after(int64_t last_stamp_ns, const std::map<std::st
   // the last stamp published.
   int64_t first_ns = INT64_MAX, period_ns = 0;
   for (const auto& s : streams_) {
-    const auto& c = s.source->stream();
+    const auto& c = s.frames->stream();
     first_ns = std::min(first_ns, c.start_stamp_ns);
     period_ns = std::max(period_ns, c.stamp_ns(1) - c.stamp_ns(0));
   }
   const int64_t shift_ns = last_stamp_ns + period_ns - first_ns - stamp_offset_ns_;
   stamp_offset_ns_ += shift_ns;
   for (auto& s : streams_) {
-    const auto it = last_seq.find(s.source->stream().name);
+    const auto it = last_seq.find(s.frames->stream().name);
     const uint64_t seq_shift = it == last_seq.end() ? 0 : it->second + 1 - s.seq_offset;
     s.seq_offset += seq_shift;
     if (s.pending) {  // read ahead at construction
@@ -115,6 +118,9 @@ std::optional<PlayedFrame> DatasetPlayer::next() {
   Stream& s = streams_[*pick];
   PlayedFrame f = std::move(*s.pending);
   s.pending.reset();
+  s.frames->recycle(std::move(s.image));
+  s.image = std::move(s.pending_image);
+  s.pending_image = cv::Mat();
   if (f.status == FrameStatus::Ok) {
     f.features = s.processor->process(s.image, f.seq, f.stamp_ns);
   } else {

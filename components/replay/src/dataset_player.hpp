@@ -2,7 +2,10 @@
 // Plays a dataset's cameras merged in stamp order (ties: manifest order), running the vision library
 // on each frame (CameraFrameProcessor, the same code as conbe-camera). Missing and corrupt frames are
 // counted and skipped. With loop, the dataset starts again with stamps and sequence numbers that
-// keep increasing, so downstream time never goes back.
+// keep increasing, so downstream time never goes back. Each camera decodes `read_ahead` frames ahead
+// on a thread of its own (DecodeAhead); the vision library runs when a frame is taken (next()).
+
+#include "decode_ahead.hpp"
 
 #include "conbe/dataset/frame_source.hpp"
 #include "conbe/vision/camera_frame_processor.hpp"
@@ -34,7 +37,7 @@ class DatasetPlayer {
   DatasetPlayer(const conbe::dataset::Manifest& manifest, const std::vector<std::string>& cameras,
                 const conbe::vision::VisionConfig& vision, bool loop,
                 int64_t max_pixels = conbe::vision::kDefaultMaxImagePixels,
-                conbe::vision::FrameDecode decode = conbe::vision::FrameDecode::Full);
+                conbe::vision::FrameDecode decode = conbe::vision::FrameDecode::Full, std::size_t read_ahead = 0);
 
   /// The stamp of the next frame, nullopt at the end.
   [[nodiscard]] std::optional<int64_t> peek_stamp_ns();
@@ -44,11 +47,11 @@ class DatasetPlayer {
   std::optional<PlayedFrame> next();
 
   [[nodiscard]] std::size_t camera_count() const { return streams_.size(); }
-  [[nodiscard]] const conbe::dataset::CameraStream& camera(std::size_t i) const { return streams_[i].source->stream(); }
+  [[nodiscard]] const conbe::dataset::CameraStream& camera(std::size_t i) const { return streams_[i].frames->stream(); }
   /// How camera i's frames decode (conbe::dataset::FrameSource::decoding).
-  [[nodiscard]] const std::string& decoding(std::size_t i) const { return streams_[i].source->decoding(); }
-  /// The camera frame (BGR) of the last frame next() returned for `camera`, until the next call to
-  /// peek_stamp_ns() or next() (which read ahead into it).
+  [[nodiscard]] const std::string& decoding(std::size_t i) const { return streams_[i].frames->decoding(); }
+  /// The camera frame (BGR) of the last frame next() returned for `camera`, until the next next()
+  /// of that camera.
   [[nodiscard]] const cv::Mat& image(std::size_t camera) const { return streams_[camera].image; }
   [[nodiscard]] uint64_t missing() const { return missing_; }
   [[nodiscard]] uint64_t corrupt() const { return corrupt_; }
@@ -63,10 +66,11 @@ class DatasetPlayer {
 
  private:
   struct Stream {
-    std::unique_ptr<conbe::dataset::FrameSource> source;
+    std::unique_ptr<DecodeAhead> frames;
     std::unique_ptr<conbe::vision::CameraFrameProcessor> processor;
     std::optional<PlayedFrame> pending;  // read ahead, not yet processed
-    cv::Mat image;
+    cv::Mat pending_image;               // its frame
+    cv::Mat image;                       // the frame next() returned last
     bool ended = false;
     uint64_t seq_offset = 0;  // loops x frames
     uint64_t frames_seen = 0; // this pass

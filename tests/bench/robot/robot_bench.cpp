@@ -1,7 +1,9 @@
 // conbe-bench-robot: the whole robot on the embedded default (bringup/sim.yaml), measured.
-//   conbe-bench-robot [DATASET] [--secure] [--decode reduced]   (default: build/datasets/condition1)
+//   conbe-bench-robot [DATASET] [--secure] [--decode reduced] [--read-ahead N]   (default: build/datasets/condition1)
 //   --secure: the same, secured (conbe-launch secure:=true: DDS Security, issue 17; docs/security.md)
 //   --decode reduced: replay decodes the cameras' JPEG frames at the working size (replay.decode)
+//   --read-ahead N: frames each camera decodes ahead on its own thread (replay.read_ahead; 0: on
+//   replay's spin thread when due)
 // 1. Real time, 30 fps, both cameras: frame -> goal-on-the-bus latency p50/p99 (each frame counted
 //    once, at the first SYNC_WRITE carrying a goal derived from it; the bus wire time is excluded
 //    and reported apart), CPU of all processes together, their total RSS and PSS, and the time from
@@ -182,8 +184,13 @@ int main(int argc, char** argv) {
   cli.app()
       .add_option("--decode", decode, "replay.decode: full (the thesis's path) or reduced (JPEG at the working size)")
       ->check(CLI::IsMember({"full", "reduced"}));
+  int read_ahead = -1;
+  cli.app()
+      .add_option("--read-ahead", read_ahead, "replay.read_ahead: frames decoded ahead per camera (default: the config's)")
+      ->check(CLI::Range(0, 8));
   if (const auto exit_code = cli.parse(argc, argv)) return *exit_code;
   std::vector<std::string> launch_args;
+  if (read_ahead >= 0) launch_args.push_back("replay.read_ahead:=" + std::to_string(read_ahead));
   if (secure) launch_args.push_back("secure:=true");
   if (decode != "full") launch_args.push_back("replay.decode:=" + decode);
   const std::string launch_file = std::string(CONBE_SOURCE_DIR) + "/bringup/sim.yaml";
