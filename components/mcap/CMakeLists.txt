@@ -26,5 +26,5 @@ set(CONBE_FUZZ_MCAP_READER ${CONBE_FUZZ_MCAP_READER} PARENT_SCOPE)
 
 if(TARGET conbe_runtime)
   add_executable(conbe-mcap src/mcap_main.cpp)
-  target_link_libraries(conbe-mcap PRIVATE conbe_mcap conbe_runtime nlohmann_json::nlohmann_json CLI11::CLI11)
+  target_link_libraries(conbe-mcap PRIVATE conbe_mcap conbe_record conbe_runtime nlohmann_json::nlohmann_json CLI11::CLI11)
 endif()

@@ -1,15 +1,15 @@
 // conbe-mcap: looks into MCAP recordings (conbe-record's, rosbag2's).
 //   conbe-mcap info FILE [--json]           topics, types, counts, duration, rates, compression (from the summary)
 //   conbe-mcap check FILE                   reads every record and checks every CRC and index
-//   conbe-mcap cat FILE --topic T [--json]  the messages of topic T (a pattern), decoded as JSON lines
+//   conbe-mcap cat FILE --topic T [--json]  the messages of topic T (a pattern; relative: under /conbe), decoded as JSON lines; exit 1 when none
 #include "conbe/mcap/compression.hpp"
 #include "conbe/mcap/reader.hpp"
+#include "conbe/record/topic_filter.hpp"
 #include "conbe/runtime/command_line.hpp"
 #include "conbe/runtime/raw_json.hpp"
 #include "conbe/runtime/schema_registry.hpp"
 
 #include <CLI/CLI.hpp>
-#include <fnmatch.h>
 #include <nlohmann/json.hpp>
 
 #include <iomanip>
@@ -100,9 +100,11 @@ int check(const std::string& file) {
 
 int cat(const std::string& file, const std::string& topic, bool json) {
   const Reader reader = Reader::open(file);
+  // As conbe-record's --topics: a name without a leading '/' is under /conbe ("emotion").
+  const conbe::record::TopicFilter filter({topic});
   uint64_t shown = 0;
   reader.scan([&](const MessageView& m) {
-    if (::fnmatch(topic.c_str(), m.channel.topic.c_str(), 0) != 0) return;
+    if (!filter.matches(m.channel.topic)) return;
     ++shown;
     if (!json) {
       std::cout << m.header.log_time_ns << " " << m.channel.topic << " " << m.data.size() << " bytes\n";
@@ -117,7 +119,10 @@ int cat(const std::string& file, const std::string& topic, bool json) {
     line["message"] = nlohmann::json::parse(conbe::rt::raw_to_json(schema->dds_name, conbe::rt::RawMessage{{m.data.begin(), m.data.end()}}));
     std::cout << line.dump() << "\n";
   });
-  if (shown == 0) std::cerr << "conbe-mcap: no message on " << topic << " in " << file << "\n";
+  if (shown == 0) {
+    std::cerr << "conbe-mcap: no message on " << topic << " in " << file << " (conbe-mcap info lists its topics)\n";
+    return 1;
+  }
   return 0;
 }
 
@@ -136,7 +141,7 @@ int main(int argc, char** argv) {
   check_cmd->add_option("file", file, "the MCAP file")->required();
   auto* cat_cmd = app.add_subcommand("cat", "the messages of one topic");
   cat_cmd->add_option("file", file, "the MCAP file")->required();
-  cat_cmd->add_option("--topic", topic, "the topic (shell wildcards allowed)")->required();
+  cat_cmd->add_option("--topic", topic, "the topic (shell wildcards allowed; without a leading / it is under /conbe: emotion, features/*)")->required();
   cat_cmd->add_flag("--json", json, "each message decoded, one JSON object per line");
   if (const auto code = cli.parse(argc, argv)) return *code;
   try {
