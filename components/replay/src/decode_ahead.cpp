@@ -68,6 +68,7 @@ void DecodeAhead::rewind() {
     for (auto& f : ready_)
       if (!f.bgr.empty()) spare_.push_back(std::move(f.bgr));
     ready_.clear();
+    failure_ = nullptr;  // the source is opened again
     rewind_ = true;
     ++generation_;  // a frame decoding now is of the pass before: dropped when it is done
   }
