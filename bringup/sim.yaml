@@ -1,5 +1,6 @@
 # The embedded default: the whole robot on a replayed dataset, with the simulated Dynamixel bus.
-#   conbe-launch bringup/sim.yaml dataset:=build/datasets/condition1 [mode:=lockstep] [servos:=x]
+#   conbe-launch bringup/sim.yaml dataset:=build/datasets/condition1 [replay.mode:=lockstep] [servos:=x]
+#   (a bare mode:= would go to emotion and behavior too, whose mode is markov | direct)
 # servos:=x simulates today's X series on Protocol 2.0 (config/dxl_sim_x.yaml, hw_dynamixel_x.yaml;
 # issue 16) in place of the thesis's DX-117/RX-64 on Protocol 1.0.
 #   ... secure:=true: DDS Security, each component in its enclave (docs/security.md; the robot's
