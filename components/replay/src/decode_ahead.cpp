@@ -116,6 +116,7 @@ void DecodeAhead::run() {
     }
     if (failure) {
       failure_ = failure;
+      if (rewinding) rewind_ = false;  // tried once: take() reports why it failed
     } else if (rewinding) {
       rewind_ = false;
       at_end_ = false;

@@ -144,3 +144,26 @@ TEST(DecodeAhead, TakesInOrderRewindsAndStopsWhileFramesWaitUntaken) {
   EXPECT_EQ(ahead.take().seq, 0u);
   // The destructor stops the thread with frames decoded and not taken.
 }
+
+TEST(DecodeAhead, ASourceThatCannotOpenAgainAtARewindIsReported) {
+  const conbe::testing::TempDir dir;
+  const std::string folder = write_dataset(dir, conbe::dataset::FrameFormat::Avi, 3);
+  const auto manifest = conbe::dataset::load_manifest(folder);
+  for (std::size_t depth : {0, 2}) {
+    DecodeAhead ahead(std::make_unique<conbe::dataset::FrameSource>(manifest, manifest.cameras[0]), depth);
+    while (ahead.take().status != FrameStatus::End) {
+    }
+    const std::string video = manifest.path_of(manifest.cameras[0].source);
+    const std::string moved = video + ".away";
+    std::filesystem::rename(video, moved);
+    try {
+      // Inline (depth 0) the rewind itself opens the file and throws; ahead, the next take().
+      ahead.rewind();
+      (void)ahead.take();
+      ADD_FAILURE() << "depth " << depth << ": a rewind onto a missing video gave a frame";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("does not exist"), std::string::npos) << e.what();
+    }
+    std::filesystem::rename(moved, video);
+  }  // and each destructor ends its thread (no retrying the rewind for ever)
+}
