@@ -105,8 +105,7 @@ int main(int argc, char** argv) {
     c->loop = p.get_bool("loop");
     c->image_width = static_cast<int>(p.get_int("image_width"));
     c->image_height = static_cast<int>(p.get_int("image_height"));
-    const std::string vision_file = p.get_string("vision_config");
-    const auto vision = conbe::vision::load_vision_config_file(vision_file.empty() ? "" : p.get_path("vision_config"));
+    const auto vision = conbe::vision::load_vision_config_file(p.get_path("vision_config"));
     c->processor = std::make_unique<conbe::vision::CameraFrameProcessor>(c->camera, c->frame_id, vision);
     c->source = std::make_unique<conbe::camera::CaptureSource>(p.get_string("device"), static_cast<int>(p.get_int("width")),
                                                                static_cast<int>(p.get_int("height")), c->rate_hz);

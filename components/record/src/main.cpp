@@ -208,7 +208,7 @@ int main(int argc, char** argv) {
     ro.writer.library = "conbe-record " + conbe::rt::version_string();
     ro.queue_bytes = static_cast<uint64_t>(p.get_double("queue_mb") * 1e6);
     ro.chunk_interval = std::chrono::milliseconds(static_cast<int64_t>(p.get_double("chunk_interval_s") * 1000));
-    const auto launch = conbe::record::launch_metadata(p.get_string("launch_file").empty() ? "" : p.get_path("launch_file"));
+    const auto launch = conbe::record::launch_metadata(p.get_path("launch_file"));
     r->recording = std::make_unique<conbe::record::Recording>(r->output, ro);
     r->recording->add_metadata(conbe::record::run_metadata(conbe::rt::version_string(), now_ns()));
     for (const auto& m : launch) r->recording->add_metadata(m);

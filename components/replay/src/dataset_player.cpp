@@ -119,8 +119,7 @@ std::optional<PlayedFrame> DatasetPlayer::next() {
   PlayedFrame f = std::move(*s.pending);
   s.pending.reset();
   s.frames->recycle(std::move(s.image));
-  s.image = std::move(s.pending_image);
-  s.pending_image = cv::Mat();
+  s.image = std::move(s.pending_image);  // leaves pending_image empty
   if (f.status == FrameStatus::Ok) {
     f.features = s.processor->process(s.image, f.seq, f.stamp_ns);
   } else {

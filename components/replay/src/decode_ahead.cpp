@@ -32,15 +32,17 @@ DecodedFrame DecodeAhead::decode_one(cv::Mat buffer) {
   return f;
 }
 
+cv::Mat DecodeAhead::take_spare() {
+  if (spare_.empty()) return {};
+  cv::Mat buffer = std::move(spare_.back());
+  spare_.pop_back();
+  return buffer;
+}
+
 DecodedFrame DecodeAhead::take() {
   if (depth_ == 0) {
     if (at_end_) return DecodedFrame{};
-    cv::Mat buffer;
-    if (!spare_.empty()) {
-      buffer = std::move(spare_.back());
-      spare_.pop_back();
-    }
-    DecodedFrame f = decode_one(std::move(buffer));
+    DecodedFrame f = decode_one(take_spare());
     at_end_ = f.status == FrameStatus::End;
     return f;
   }
@@ -94,11 +96,7 @@ void DecodeAhead::run() {
     if (stopping_) return;
     const bool rewinding = rewind_;
     const uint64_t generation = generation_;
-    cv::Mat buffer;
-    if (!rewinding && !spare_.empty()) {
-      buffer = std::move(spare_.back());
-      spare_.pop_back();
-    }
+    cv::Mat buffer = rewinding ? cv::Mat() : take_spare();
     lock.unlock();
     // Outside the lock: take() and recycle() go on while a frame decodes.
     DecodedFrame f;

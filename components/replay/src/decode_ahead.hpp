@@ -56,6 +56,8 @@ class DecodeAhead {
 
  private:
   DecodedFrame decode_one(cv::Mat buffer);
+  /// A recycled buffer, or an empty one (under mutex_ when the thread runs).
+  cv::Mat take_spare();
   void run();
 
   std::unique_ptr<conbe::dataset::FrameSource> source_;

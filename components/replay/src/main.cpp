@@ -505,8 +505,7 @@ int main(int argc, char** argv) {
     } else {
       if (p.get_string("dataset").empty()) throw conbe::rt::ConfigError("parameter 'dataset': a dataset (or a recording) is needed");
       const auto manifest = conbe::dataset::load_manifest(p.get_path("dataset"));
-      const std::string vision_file = p.get_string("vision_config");
-      const auto vision = conbe::vision::load_vision_config_file(vision_file.empty() ? "" : p.get_path("vision_config"));
+      const auto vision = conbe::vision::load_vision_config_file(p.get_path("vision_config"));
       r->player = std::make_unique<conbe::replay::DatasetPlayer>(
           manifest, p.get_strings("cameras"), vision, p.get_bool("loop"), p.get_int("max_image_pixels"),
           conbe::vision::parse_frame_decode(p.get_string("decode")).value(),  // a choice, checked at load
@@ -514,8 +513,8 @@ int main(int argc, char** argv) {
       for (std::size_t i = 0; i < r->player->camera_count(); ++i)
         node.log().info("camera ", r->player->camera(i).name, ": frames decoded ", r->player->decoding(i));
       r->dataset_name = "'" + manifest.name + "' (" + manifest.folder + ")";
-      if (const std::string f = p.get_string("state_file"); !f.empty()) {
-        r->position_file = p.get_path("state_file");
+      if (const std::string f = p.get_path("state_file"); !f.empty()) {
+        r->position_file = f;
         position_file = r->position_file;
         // A restart (the launcher's, after a crash): the stream's time goes on, it does not start again.
         if (const auto last = conbe::replay::read_stream_position(r->position_file)) {
