@@ -3,8 +3,8 @@
 // publishes them once, at start) and every component's declared parameters (each runtime publishes
 // them once, at start). The recorder reads a topic whose publishers are all transient local as
 // transient local, so DDS hands it those samples as it joins. Ordered by events, not by time: the
-// recorder starts once the replay plays (every component is up and has published), and stops once it
-// has recorded live traffic after its subscriptions.
+// recorder starts once the replay plays (every component is up and has published), and stops once the
+// file it is writing holds every latched sample and live traffic.
 #include "conbe/mcap/reader.hpp"
 #include "conbe/testing/process.hpp"
 #include "conbe/testing/temp_dir.hpp"
@@ -14,7 +14,6 @@
 #include <chrono>
 #include <cstring>
 #include <map>
-#include <regex>
 #include <set>
 #include <string>
 #include <thread>
@@ -35,15 +34,6 @@ std::string node_of(const std::vector<uint8_t>& cdr) {
   return std::string(reinterpret_cast<const char*>(cdr.data() + 8), length - 1);  // without its NUL
 }
 
-/// The message count of the newest progress line in the recorder's output.
-uint64_t recorded_messages(const std::string& output) {
-  static const std::regex progress(": ([0-9]+) messages, ");
-  uint64_t n = 0;
-  for (auto it = std::sregex_iterator(output.begin(), output.end(), progress); it != std::sregex_iterator(); ++it)
-    n = std::stoull((*it)[1]);
-  return n;
-}
-
 }  // namespace
 
 TEST(RecordLatched, ARecorderStartedAfterTheRobotRecordsItsMapsAndParameters) {
@@ -53,14 +43,37 @@ TEST(RecordLatched, ARecorderStartedAfterTheRobotRecordsItsMapsAndParameters) {
                                   "dataset:=" + kBuild + "/datasets/condition1", "bridge.bind_port:=0", "replay.loop:=true"});
   ASSERT_TRUE(launch.wait_for_output("playing ", 120s)) << launch.output();
 
-  conbe::testing::Process recorder({conbe::testing::bin("conbe-record"), "-o", file, "progress_period_s:=0.2"});
+  conbe::testing::Process recorder({conbe::testing::bin("conbe-record"), "-o", file});
   for (const char* t : {"/conbe/behavior/map", "/conbe/emotion/map", "/conbe/parameters", "/conbe/emotion"})
     ASSERT_TRUE(recorder.wait_for_output(std::string("recording ") + t + " (", 60s)) << t << "\n" << recorder.output();
-  // Live messages recorded after the subscriptions: the latched ones came as they matched, before.
-  const uint64_t at_subscription = recorded_messages(recorder.output());
+  // Every participant's latched samples come as the recorder matches its writers, which for a busy
+  // participant (replay decodes both cameras) can be seconds after the subscription: the file the
+  // recorder is writing is read (salvage: up to its last whole chunk) until everything is in it.
+  const std::vector<std::string> kNodes = {"replay", "dopamine", "motivation", "cognition", "emotion", "behavior",
+                                           "motion", "hw_dynamixel", "eyes", "bridge"};
+  const auto recorded_so_far = [&file] {
+    std::map<std::string, std::vector<std::vector<uint8_t>>> data;
+    try {
+      (void)conbe::mcap::Reader::open(file).scan(
+          [&](const conbe::mcap::MessageView& m) { data[m.channel.topic].emplace_back(m.data.begin(), m.data.end()); },
+          conbe::mcap::ScanMode::Salvage);
+    } catch (const std::exception&) {  // not even the header written yet
+    }
+    return data;
+  };
+  const auto has_everything = [&kNodes](const std::map<std::string, std::vector<std::vector<uint8_t>>>& data) {
+    std::set<std::string> nodes;
+    if (const auto it = data.find("/conbe/parameters"); it != data.end())
+      for (const auto& m : it->second) nodes.insert(node_of(m));
+    for (const auto& n : kNodes)
+      if (!nodes.count(n)) return false;
+    for (const char* t : {"/conbe/behavior/map", "/conbe/emotion/map", "/conbe/emotion"})
+      if (!data.count(t)) return false;
+    return true;
+  };
   const auto deadline = std::chrono::steady_clock::now() + 120s;
-  while (recorded_messages(recorder.output()) < at_subscription + 300 && std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(100ms);
+  while (!has_everything(recorded_so_far()) && std::chrono::steady_clock::now() < deadline && recorder.running())
+    std::this_thread::sleep_for(300ms);
   ASSERT_TRUE(launch.running()) << "the robot stopped before the recorder had it: " << launch.output();
   ASSERT_EQ(recorder.stop(), 0) << recorder.output();
   launch.stop();
@@ -73,7 +86,7 @@ TEST(RecordLatched, ARecorderStartedAfterTheRobotRecordsItsMapsAndParameters) {
   EXPECT_EQ(data["/conbe/emotion/map"].size(), 1u);
   std::set<std::string> nodes;
   for (const auto& m : data["/conbe/parameters"]) nodes.insert(node_of(m));
-  for (const char* n : {"replay", "dopamine", "motivation", "cognition", "emotion", "behavior", "motion", "hw_dynamixel", "eyes", "bridge"})
+  for (const auto& n : kNodes)
     EXPECT_TRUE(nodes.count(n)) << n << "'s parameters (published at its start) are not in the recording";
   EXPECT_GT(data["/conbe/emotion"].size(), 0u) << "live traffic recorded too";
 }
