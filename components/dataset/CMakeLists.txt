@@ -2,6 +2,7 @@
 # synthetic scenario generator and the conbe-dataset tool.
 add_library(conbe_dataset STATIC
   src/dataset_writer.cpp
+  src/ffmpeg_video.cpp
   src/frame_source.cpp
   src/generator.cpp
   src/ground_truth.cpp
@@ -9,6 +10,10 @@ add_library(conbe_dataset STATIC
   src/scenario.cpp
   src/scene_renderer.cpp)
 target_include_directories(conbe_dataset PUBLIC include)
+# Videos are read with FFmpeg itself (ffmpeg_video.hpp says why not through OpenCV's videoio).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil libswscale)
+target_link_libraries(conbe_dataset PRIVATE PkgConfig::FFMPEG)
 # The manifest's errors come from conbe::rt::ConfigNode (file, line, key).
 target_link_libraries(conbe_dataset PUBLIC conbe_vision conbe_config ${OpenCV_LIBS} yaml-cpp)
 

@@ -1,9 +1,9 @@
 # Configuration reading, declared parameters and logging alone (no DDS), for pure libraries and tools
 # that take YAML.
-add_library(conbe_config STATIC src/config.cpp src/log.cpp src/throttled_log.cpp src/parameters.cpp)
+add_library(conbe_config STATIC src/config.cpp src/log.cpp src/module.cpp src/throttled_log.cpp src/parameters.cpp)
 target_include_directories(conbe_config PUBLIC include)
 # The log's timestamps and levels: spdlog's pattern formatter (Debian's, built on libfmt).
-target_link_libraries(conbe_config PUBLIC yaml-cpp PRIVATE spdlog::spdlog)
+target_link_libraries(conbe_config PUBLIC yaml-cpp ${CMAKE_DL_LIBS} PRIVATE spdlog::spdlog)
 
 # The command line of every executable (CLI11), with the version and commit of the build.
 add_custom_target(conbe_version_info

@@ -8,14 +8,23 @@ add_library(conbe_vision STATIC
   src/feature_extractor.cpp
   src/features_json.cpp
   src/feeling_distance.cpp
+  src/image_codecs.cpp
   src/reduced_decode.cpp
   src/vision_config_yaml.cpp)
 target_include_directories(conbe_vision PUBLIC include)
 target_include_directories(conbe_vision SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(conbe_vision PUBLIC conbe_vocabulary ${OpenCV_LIBS} nlohmann_json::nlohmann_json conbe_config)
+target_link_libraries(conbe_vision PUBLIC conbe_vocabulary opencv_core opencv_imgproc nlohmann_json::nlohmann_json conbe_config)
+# Decoding image files and encoded images (imgcodecs) in a module loaded at the first decode
+# (include/conbe/vision/image_codecs.hpp): <bin>/../lib/conbe/libconbe_image_codecs.so.
+add_library(conbe_image_codecs MODULE src/opencv_image_codecs.cpp)
+target_include_directories(conbe_image_codecs PRIVATE include)
+target_include_directories(conbe_image_codecs SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(conbe_image_codecs PRIVATE opencv_core opencv_imgcodecs)
+set_target_properties(conbe_image_codecs PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/conbe)
+add_dependencies(conbe_vision conbe_image_codecs)
 
 add_executable(conbe-vision src/vision_main.cpp)
-target_link_libraries(conbe-vision PRIVATE conbe_vision conbe_cli)
+target_link_libraries(conbe-vision PRIVATE conbe_vision conbe_cli opencv_imgcodecs)
 
 # Frame -> conbe_msgs::msg::Features, shared by conbe-camera and conbe-replay.
 if(TARGET conbe_msgs)

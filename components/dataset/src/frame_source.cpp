@@ -1,6 +1,7 @@
 #include "conbe/dataset/frame_source.hpp"
 
-#include <opencv2/imgcodecs.hpp>
+#include "conbe/dataset/ffmpeg_video.hpp"
+#include "conbe/vision/image_codecs.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -60,48 +61,50 @@ void FrameSource::open() {
   if (stream_.kind() == SourceKind::ImageSequence) return;
   if (!std::filesystem::exists(path_))
     throw std::runtime_error("camera '" + stream_.name + "': video '" + path_ + "' does not exist");
-  capture_.release();
-  // FFmpeg only: a file that FFmpeg cannot read is refused here, instead of OpenCV trying every other
-  // backend on it (GStreamer, image sequences, gphoto2, which scans the USB bus for cameras).
-  if (!capture_.open(path_, cv::CAP_FFMPEG) || !capture_.isOpened())
-    throw std::runtime_error("camera '" + stream_.name + "': cannot open video '" + path_ + "' (unreadable or not a video)");
-  const auto w = static_cast<int64_t>(capture_.get(cv::CAP_PROP_FRAME_WIDTH));
-  const auto h = static_cast<int64_t>(capture_.get(cv::CAP_PROP_FRAME_HEIGHT));
+  video_.reset();
+  try {
+    video_ = std::make_unique<FfmpegVideo>(path_);
+  } catch (const std::exception& e) {
+    throw std::runtime_error("camera '" + stream_.name + "': cannot open " + e.what() + " (unreadable or not a video)");
+  }
+  const int64_t w = video_->width_px(), h = video_->height_px();
   if (w > 0 && h > 0 && w * h > max_pixels_)
     throw std::runtime_error("camera '" + stream_.name + "': video '" + path_ + "' has " + std::to_string(w) + "x" +
                              std::to_string(h) + " pixel frames, above the limit of " + std::to_string(max_pixels_));
   video_denominator_ = 1;
   if (decode_ != conbe::vision::FrameDecode::Reduced) return;
   const int denominator = conbe::vision::jpeg_scale_denominator({w, h}, working_);
-  const auto fourcc = static_cast<uint32_t>(capture_.get(cv::CAP_PROP_FOURCC));
-  const std::string codec{static_cast<char>(fourcc & 0xFF), static_cast<char>((fourcc >> 8) & 0xFF),
-                          static_cast<char>((fourcc >> 16) & 0xFF), static_cast<char>((fourcc >> 24) & 0xFF)};
   if (denominator == 1) {
     decoding_ = "in full (" + std::to_string(w) + "x" + std::to_string(h) + " is no more than twice the working size)";
-  } else if (codec != "MJPG") {
-    decoding_ = "in full (a reduced decode needs MJPEG; the video is " + codec + ")";
-  } else if (!capture_.set(cv::CAP_PROP_FORMAT, -1)) {  // the packets themselves: each a JPEG
-    decoding_ = "in full (this OpenCV gives no raw MJPEG packets)";
+  } else if (video_->codec_name() != "mjpeg") {
+    decoding_ = "in full (a reduced decode needs MJPEG; the video is " + video_->codec_name() + ")";
   } else {
-    video_denominator_ = denominator;
+    video_denominator_ = denominator;  // its packets, each a JPEG, are decoded by libjpeg at 1/denominator
     decoding_ = "at 1/" + std::to_string(denominator) + " (MJPEG)";
   }
 }
 
 FrameStatus FrameSource::read_video_frame(cv::Mat& bgr, uint64_t seq, int& denominator) {
   denominator = video_denominator_;
-  cv::Mat& into = video_denominator_ > 1 ? packet_ : bgr;
-  if (!capture_.read(into) || into.empty()) {
+  const VideoRead read = video_denominator_ > 1 ? video_->next_packet(packet_) : video_->next_frame(bgr);
+  if (read == VideoRead::End) {
     if (stream_.frames < 0) return FrameStatus::End;
-    last_problem_ = path_ + ": frame " + std::to_string(seq) + " does not decode";
+    last_problem_ = path_ + ": ends before frame " + std::to_string(seq);
     return FrameStatus::Missing;  // the video is shorter than the manifest says
   }
-  if (video_denominator_ == 1) return FrameStatus::Ok;
-  bgr = cv::imdecode(packet_, conbe::vision::color_decode_flag(video_denominator_));
-  if (!bgr.empty()) return FrameStatus::Ok;
-  last_problem_ = path_ + ": frame " + std::to_string(seq) + " is no JPEG that decodes";
+  if (read == VideoRead::Frame && video_denominator_ > 1) {
+    bgr = conbe::vision::image_codecs().decode(packet_, conbe::vision::color_decode_flag(video_denominator_));
+    if (!bgr.empty()) return FrameStatus::Ok;
+  } else if (read == VideoRead::Frame) {
+    return FrameStatus::Ok;
+  }
+  last_problem_ = path_ + ": frame " + std::to_string(seq) + " does not decode";
   return FrameStatus::Corrupt;
 }
+
+FrameSource::FrameSource(FrameSource&&) noexcept = default;
+FrameSource& FrameSource::operator=(FrameSource&&) noexcept = default;
+FrameSource::~FrameSource() = default;
 
 void FrameSource::rewind() { open(); }
 

@@ -1,8 +1,7 @@
 #include "conbe/vision/bounded_image.hpp"
 
+#include "conbe/vision/image_codecs.hpp"
 #include "conbe/vision/reduced_decode.hpp"
-
-#include <opencv2/imgcodecs.hpp>
 
 #include <array>
 #include <cctype>
@@ -108,7 +107,7 @@ BoundedImage read_bounded_image(const std::string& path, int64_t max_pixels, std
   };
   if (out.size && too_large(*out.size)) return out;
   if (working && out.size && is_jpeg(path)) out.scale_denominator = jpeg_scale_denominator(*out.size, *working);
-  out.bgr = cv::imread(path, color_decode_flag(out.scale_denominator));
+  out.bgr = image_codecs().read(path, color_decode_flag(out.scale_denominator));
   if (out.bgr.empty()) {
     out.status = ImageReadStatus::Unreadable;
     out.problem = "does not decode as an image";

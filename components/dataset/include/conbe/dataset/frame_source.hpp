@@ -8,20 +8,26 @@
 #include "conbe/vision/reduced_decode.hpp"
 
 #include <opencv2/core.hpp>
-#include <opencv2/videoio.hpp>
 
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace conbe::dataset {
 
 enum class FrameStatus { Ok, Missing, Corrupt, End };
 
+class FfmpegVideo;
+
 [[nodiscard]] const char* to_string(FrameStatus status);
 
 class FrameSource {
  public:
+  FrameSource(FrameSource&&) noexcept;
+  FrameSource& operator=(FrameSource&&) noexcept;
+  ~FrameSource();
+
   /// Opens the stream's source. Throws std::runtime_error with the path when a video cannot be
   /// opened (or its frames have more than `max_pixels` pixels), or an image sequence has no frame
   /// at all. An image whose header announces more than `max_pixels` is corrupt, and not decoded.
@@ -49,13 +55,13 @@ class FrameSource {
   FrameStatus read_video_frame(cv::Mat& bgr, uint64_t seq, int& denominator);
   CameraStream stream_;
   std::string path_;  // the video, or the printf pattern of the sequence
-  cv::VideoCapture capture_;
+  std::unique_ptr<FfmpegVideo> video_;  // a video's frames (ffmpeg_video.hpp: not OpenCV's videoio)
   uint64_t next_seq_ = 0;
   int64_t max_pixels_;
   conbe::vision::FrameDecode decode_;
   conbe::vision::ImageSize working_;
   int video_denominator_ = 1;  // > 1: the video's packets are JPEGs, decoded at 1/this
-  cv::Mat packet_;
+  std::vector<uint8_t> packet_;
   std::string last_problem_;
   std::string decoding_ = "in full";
 };
