@@ -9,6 +9,7 @@ extern "C" {
 }
 
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 
 namespace conbe::dataset {
@@ -59,10 +60,21 @@ struct FfmpegVideo::State {
 
   void convert_picture(cv::Mat& bgr) {
     const int coded_w = codec->coded_width, coded_h = codec->coded_height;
+    convert = sws_getCachedContext(convert, coded_w, coded_h, static_cast<AVPixelFormat>(picture->format), coded_w, coded_h,
+                                   AV_PIX_FMT_BGR24, SWS_BICUBIC, nullptr, nullptr, nullptr);
+    if (convert == nullptr) fail("no conversion from its pixel format to BGR");
+    // The usual case (an MJPEG camera's): the coded size is the frame's and nothing turns, so the
+    // conversion writes into `bgr` itself (one 640x480 copy and buffer less per frame), when its
+    // rows are aligned as OpenCV's buffer's are (swscale's vector code may take another path otherwise).
+    if (coded_w == width_px && coded_h == height_px && rotation_deg == 0) bgr.create(height_px, width_px, CV_8UC3);
+    if (coded_w == width_px && coded_h == height_px && rotation_deg == 0 && reinterpret_cast<uintptr_t>(bgr.data) % 32 == 0 &&
+        bgr.step[0] % 32 == 0) {
+      uint8_t* rows[4] = {bgr.data, nullptr, nullptr, nullptr};
+      const int steps[4] = {static_cast<int>(bgr.step[0]), 0, 0, 0};
+      sws_scale(convert, picture->data, picture->linesize, 0, picture->height, rows, steps);
+      return;
+    }
     if (converted == nullptr || converted->width != coded_w || converted->height != coded_h) {
-      convert = sws_getCachedContext(convert, coded_w, coded_h, static_cast<AVPixelFormat>(picture->format), coded_w,
-                                     coded_h, AV_PIX_FMT_BGR24, SWS_BICUBIC, nullptr, nullptr, nullptr);
-      if (convert == nullptr) fail("no conversion from its pixel format to BGR");
       av_frame_free(&converted);
       converted = av_frame_alloc();
       if (converted == nullptr) fail("out of memory");

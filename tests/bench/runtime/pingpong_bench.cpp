@@ -1,5 +1,6 @@
 // conbe-bench-pingpong: round trip between two processes through the component runtime, beside a
-// raw Fast DDS ping-pong (same type, same QoS) in the same run; and the RSS of an idle component.
+// raw Fast DDS ping-pong (same type, same QoS) in the same run; and the RSS of an idle component
+// beside the raw pong's, idle too.
 //   conbe-bench-pingpong [SAMPLES]        (default 10000)
 // The pong side is this same executable started as a child ("pong-runtime" / "pong-raw").
 #include "conbe/process/child.hpp"
@@ -213,6 +214,10 @@ int main(int argc, char** argv) {
 
   auto raw = spawn_self(self, "pong-raw");
   const Percentiles r = summarise(raw_ping(samples));
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  // The idle component's anchor: the raw pong, idle now (one participant, the same reader and writer).
+  const long raw_rss_kb = conbe::testing::memory_kb(raw.pid(), "Rss"), raw_pss_kb = conbe::testing::memory_kb(raw.pid(), "Pss"),
+             raw_anon_kb = conbe::testing::memory_kb(raw.pid(), "Anonymous");
   raw.stop(std::chrono::seconds(10));
 
   auto runtime_child = spawn_self(self, "pong-runtime");
@@ -228,8 +233,10 @@ int main(int argc, char** argv) {
   std::printf("  raw Fast DDS     median %7.1f us   p99 %7.1f us\n", r.median_us, r.p99_us);
   std::printf("  conbe runtime    median %7.1f us   p99 %7.1f us   (overhead median %+.1f %%, p99 %+.1f %%)\n",
               c.median_us, c.p99_us, 100.0 * (c.median_us / r.median_us - 1.0), 100.0 * (c.p99_us / r.p99_us - 1.0));
+  const auto mb = [](long kb) { return static_cast<double>(kb) / 1024.0; };
   std::printf("idle component: RSS %.1f MB, PSS %.1f MB, anonymous %.1f MB (the rest of RSS is shared library pages)\n",
-              static_cast<double>(rss_kb) / 1024.0, static_cast<double>(pss_kb) / 1024.0,
-              static_cast<double>(anon_kb) / 1024.0);
+              mb(rss_kb), mb(pss_kb), mb(anon_kb));
+  std::printf("  raw Fast DDS     RSS %.1f MB, PSS %.1f MB, anonymous %.1f MB (the raw pong, idle: one participant, its reader and writer)\n",
+              mb(raw_rss_kb), mb(raw_pss_kb), mb(raw_anon_kb));
   return 0;
 }

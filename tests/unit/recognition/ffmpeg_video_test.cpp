@@ -23,29 +23,40 @@ using conbe::dataset::VideoRead;
 
 constexpr int kFrames = 24;
 
-/// A 640x480 video of the generator's hand camera with noise, so that every frame differs.
-std::string write_video(const conbe::testing::TempDir& dir, const std::string& name, int fourcc) {
+/// A video of the generator's hand camera with noise, so that every frame differs.
+std::string write_video(const conbe::testing::TempDir& dir, const std::string& name, int fourcc, cv::Size size = {640, 480}) {
   const std::string path = dir.file(name);
-  cv::VideoWriter writer(path, fourcc, 30.0, cv::Size(640, 480), true);
+  cv::VideoWriter writer(path, fourcc, 30.0, size, true);
   EXPECT_TRUE(writer.isOpened()) << path;
   conbe::dataset::ScenarioOptions scenario;
   scenario.noise_sigma = 6.0;
-  for (int i = 0; i < kFrames; ++i) writer.write(conbe::dataset::render_frame(scenario, "hand", static_cast<uint64_t>(i * 7)).bgr);
+  cv::Mat frame;
+  for (int i = 0; i < kFrames; ++i) {
+    cv::resize(conbe::dataset::render_frame(scenario, "hand", static_cast<uint64_t>(i * 7)).bgr, frame, size);
+    writer.write(frame);
+  }
   return path;
 }
 
-class FfmpegVideoAsVideoCapture : public ::testing::TestWithParam<std::string> {};
+struct VideoKind {
+  std::string fourcc;
+  cv::Size size;
+};
+
+/// 640x480: the conversion writes into the frame itself; 100x76 (rows of 300 bytes, not a multiple
+/// of 32): into a buffer of FFmpeg's, then copied.
+class FfmpegVideoAsVideoCapture : public ::testing::TestWithParam<VideoKind> {};
 
 TEST_P(FfmpegVideoAsVideoCapture, EveryFrameHasTheSamePixels) {
   const conbe::testing::TempDir dir;
-  const std::string codec = GetParam();
-  const std::string path = write_video(dir, "video.avi", cv::VideoWriter::fourcc(codec[0], codec[1], codec[2], codec[3]));
+  const auto [codec, size] = GetParam();
+  const std::string path = write_video(dir, "video.avi", cv::VideoWriter::fourcc(codec[0], codec[1], codec[2], codec[3]), size);
 
   cv::VideoCapture capture(path, cv::CAP_FFMPEG);
   ASSERT_TRUE(capture.isOpened());
   FfmpegVideo video(path);
-  EXPECT_EQ(video.width_px(), 640);
-  EXPECT_EQ(video.height_px(), 480);
+  EXPECT_EQ(video.width_px(), size.width);
+  EXPECT_EQ(video.height_px(), size.height);
   EXPECT_EQ(video.codec_name(), codec == "MJPG" ? "mjpeg" : "mpeg4");
 
   int frames = 0;
@@ -64,7 +75,9 @@ TEST_P(FfmpegVideoAsVideoCapture, EveryFrameHasTheSamePixels) {
   EXPECT_EQ(video.next_frame(got), VideoRead::End) << "the end stays the end";
 }
 
-INSTANTIATE_TEST_SUITE_P(Codecs, FfmpegVideoAsVideoCapture, ::testing::Values("MJPG", "mp4v"));
+INSTANTIATE_TEST_SUITE_P(Codecs, FfmpegVideoAsVideoCapture,
+                         ::testing::Values(VideoKind{"MJPG", {640, 480}}, VideoKind{"mp4v", {640, 480}},
+                                           VideoKind{"MJPG", {100, 76}}, VideoKind{"mp4v", {100, 76}}));
 
 TEST(FfmpegVideo, PacketsAreTheFilesOwnJpegsAsVideoCaptureGivesThemRaw) {
   const conbe::testing::TempDir dir;
