@@ -215,6 +215,22 @@ std::optional<bool> DdsEntities::registered_raw(const std::string& type_name) {
   return it == raw_types_.end() ? std::nullopt : std::optional<bool>(it->second);
 }
 
+namespace {
+
+/// A history that is allocated sample by sample as samples come, and reused (DYNAMIC_REUSABLE), for
+/// a type that is not plain (strings, sequences: nearly every message). Fast DDS's default reserves
+/// each history's depth of payloads of the type's largest serialized size at once, and with the IDL's
+/// default bounds that is megabytes for a DiagnosticArray: 58 MB of address space for a component's
+/// diagnostics writer, 38 MB for its readers (heaptrack). A plain type keeps the preallocation, which
+/// Fast DDS's data sharing needs.
+template <class EntityQos> void size_history(EntityQos& q, dds::DomainParticipant& participant, const std::string& type_name) {
+  const dds::TypeSupport support = participant.find_type(type_name);
+  if (support.get() != nullptr && !support->is_plain())
+    q.endpoint().history_memory_policy = rtps::DYNAMIC_REUSABLE_MEMORY_MODE;
+}
+
+}  // namespace
+
 dds::DataWriter* DdsEntities::create_writer(const std::string& dds_topic, Qos qos, const TypeInfo& type) {
   std::lock_guard lock(mutex_);
   dds::DataWriterQos wq = dds::DATAWRITER_QOS_DEFAULT;
@@ -230,7 +246,9 @@ dds::DataWriter* DdsEntities::create_writer(const std::string& dds_topic, Qos qo
   const bool diagnostics = qos == Qos::Diagnostics;
   reliable.times.heartbeatPeriod = dds_duration(diagnostics ? kDiagnosticsHeartbeatPeriod : kHeartbeatPeriod);
   reliable.disable_heartbeat_piggyback = !diagnostics;
-  dds::DataWriter* w = publisher_->create_datawriter(topic(dds_topic, type), wq);
+  dds::Topic* t = topic(dds_topic, type);
+  size_history(wq, *participant_, type.name);
+  dds::DataWriter* w = publisher_->create_datawriter(t, wq);
   if (!w) refused("a writer", dds_topic);
   return w;
 }
@@ -241,8 +259,9 @@ dds::DataReader* DdsEntities::create_reader(const std::string& dds_topic, Qos qo
   dds::DataReaderQos rq = dds::DATAREADER_QOS_DEFAULT;
   apply_common(rq, qos);
   rq.history().depth = std::max(rq.history().depth, min_reader_depth_);
-  dds::DataReader* r =
-      subscriber_->create_datareader(topic(dds_topic, type), rq, listener, dds::StatusMask::data_available());
+  dds::Topic* t = topic(dds_topic, type);
+  size_history(rq, *participant_, type.name);
+  dds::DataReader* r = subscriber_->create_datareader(t, rq, listener, dds::StatusMask::data_available());
   if (!r) refused("a reader", dds_topic);
   return r;
 }
