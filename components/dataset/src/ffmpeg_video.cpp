@@ -10,6 +10,7 @@ extern "C" {
 
 #include <cmath>
 #include <cstdint>
+#include <mutex>
 #include <stdexcept>
 
 namespace conbe::dataset {
@@ -110,7 +111,9 @@ FfmpegVideo::FfmpegVideo(const std::string& path) : state_(std::make_unique<Stat
   State& s = *state_;
   s.path = path;
   // Our own reports name a frame that does not decode; FFmpeg's lines would repeat them per frame.
-  av_log_set_level(AV_LOG_FATAL);
+  // Once per process: FFmpeg's level is one, and each camera opens its video on its own thread.
+  static std::once_flag quiet;
+  std::call_once(quiet, [] { av_log_set_level(AV_LOG_FATAL); });
   if (const int r = avformat_open_input(&s.format, path.c_str(), nullptr, nullptr); r < 0) s.fail(ffmpeg_error(r));
   if (const int r = avformat_find_stream_info(s.format, nullptr); r < 0) s.fail(ffmpeg_error(r));
   for (unsigned i = 0; i < s.format->nb_streams && s.stream < 0; ++i)
