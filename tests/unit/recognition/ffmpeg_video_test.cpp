@@ -1,9 +1,12 @@
 // FfmpegVideo (the dataset's video reader, FFmpeg without OpenCV's videoio) gives the frames
 // cv::VideoCapture gives for the same file, pixel for pixel, in an MJPEG and an MPEG-4 Part 2 video
-// written as conbe-dataset writes them (cv::VideoWriter); its packets are the file's own; a file
-// that is no video is refused naming it.
+// written as conbe-dataset writes them (cv::VideoWriter); its packets are the file's own; a damaged
+// frame does not decode and the next ones keep their places (and a dataset's FrameSource calls it
+// corrupt); a file that is no video is refused naming it.
 
 #include "conbe/dataset/ffmpeg_video.hpp"
+#include "conbe/dataset/frame_source.hpp"
+#include "conbe/dataset/manifest.hpp"
 #include "conbe/dataset/scene_renderer.hpp"
 #include "conbe/testing/temp_dir.hpp"
 
@@ -149,6 +152,26 @@ TEST(FfmpegVideo, ADamagedFrameDoesNotDecodeAndTheNextOnesComeInTheirPlace) {
     EXPECT_EQ(cv::norm(frame, intact[static_cast<size_t>(i)], cv::NORM_INF), 0.0) << "frame " << i << " is not in its place";
   }
   EXPECT_EQ(video.next_frame(frame), VideoRead::End);
+
+  // The dataset's view of it: frame 5 corrupt, named; the others in their places; then the end.
+  std::ofstream(dir.file("manifest.yaml")) << "format: conbe-dataset/1\ncameras:\n"
+                                             "  - {name: hand, rate_hz: 30, width: 640, height: 480, frames: "
+                                          << kFrames << ", source: video.avi}\n";
+  const auto manifest = conbe::dataset::load_manifest(dir.path());
+  conbe::dataset::FrameSource source(manifest, manifest.cameras[0]);
+  uint64_t seq = 0;
+  for (int i = 0; i < kFrames; ++i) {
+    const conbe::dataset::FrameStatus status = source.next(frame, seq);
+    EXPECT_EQ(seq, static_cast<uint64_t>(i));
+    if (i == 5) {
+      EXPECT_EQ(status, conbe::dataset::FrameStatus::Corrupt);
+      EXPECT_NE(source.last_problem().find("video.avi: frame 5 does not decode"), std::string::npos) << source.last_problem();
+      continue;
+    }
+    ASSERT_EQ(status, conbe::dataset::FrameStatus::Ok) << "frame " << i << ": " << source.last_problem();
+    EXPECT_EQ(cv::norm(frame, intact[static_cast<size_t>(i)], cv::NORM_INF), 0.0) << "frame " << i;
+  }
+  EXPECT_EQ(source.next(frame, seq), conbe::dataset::FrameStatus::End);
 }
 
 TEST(FfmpegVideo, ATruncatedVideoEndsWhereItsDataEnds) {
