@@ -16,6 +16,9 @@ extern "C" {
 namespace conbe::dataset {
 namespace {
 
+/// The row alignment of OpenCV's converted frames (av_frame_get_buffer's `align`).
+constexpr int kRowAlignment_bytes = 32;
+
 std::string ffmpeg_error(int code) {
   char text[AV_ERROR_MAX_STRING_SIZE] = {};
   av_strerror(code, text, sizeof text);
@@ -67,13 +70,14 @@ struct FfmpegVideo::State {
     // The usual case (an MJPEG camera's): the coded size is the frame's and nothing turns, so the
     // conversion writes into `bgr` itself (one 640x480 copy and buffer less per frame), when its
     // rows are aligned as OpenCV's buffer's are (swscale's vector code may take another path otherwise).
-    if (coded_w == width_px && coded_h == height_px && rotation_deg == 0) bgr.create(height_px, width_px, CV_8UC3);
-    if (coded_w == width_px && coded_h == height_px && rotation_deg == 0 && reinterpret_cast<uintptr_t>(bgr.data) % 32 == 0 &&
-        bgr.step[0] % 32 == 0) {
-      uint8_t* rows[4] = {bgr.data, nullptr, nullptr, nullptr};
-      const int steps[4] = {static_cast<int>(bgr.step[0]), 0, 0, 0};
-      sws_scale(convert, picture->data, picture->linesize, 0, picture->height, rows, steps);
-      return;
+    if (coded_w == width_px && coded_h == height_px && rotation_deg == 0) {
+      bgr.create(height_px, width_px, CV_8UC3);
+      if (reinterpret_cast<uintptr_t>(bgr.data) % kRowAlignment_bytes == 0 && bgr.step[0] % kRowAlignment_bytes == 0) {
+        uint8_t* rows[4] = {bgr.data, nullptr, nullptr, nullptr};
+        const int steps[4] = {static_cast<int>(bgr.step[0]), 0, 0, 0};
+        sws_scale(convert, picture->data, picture->linesize, 0, picture->height, rows, steps);
+        return;
+      }
     }
     if (converted == nullptr || converted->width != coded_w || converted->height != coded_h) {
       av_frame_free(&converted);
@@ -82,7 +86,7 @@ struct FfmpegVideo::State {
       converted->format = AV_PIX_FMT_BGR24;
       converted->width = coded_w;
       converted->height = coded_h;
-      if (av_frame_get_buffer(converted, 32) != 0) fail("out of memory");
+      if (av_frame_get_buffer(converted, kRowAlignment_bytes) != 0) fail("out of memory");
     }
     sws_scale(convert, picture->data, picture->linesize, 0, picture->height, converted->data, converted->linesize);
     const cv::Mat view(height_px, width_px, CV_8UC3, converted->data[0], static_cast<size_t>(converted->linesize[0]));

@@ -92,12 +92,9 @@ FrameStatus FrameSource::read_video_frame(cv::Mat& bgr, uint64_t seq, int& denom
     last_problem_ = path_ + ": ends before frame " + std::to_string(seq);
     return FrameStatus::Missing;  // the video is shorter than the manifest says
   }
-  if (read == VideoRead::Frame && video_denominator_ > 1) {
+  if (read == VideoRead::Frame && video_denominator_ > 1)
     bgr = conbe::vision::image_codecs().decode(packet_, conbe::vision::color_decode_flag(video_denominator_));
-    if (!bgr.empty()) return FrameStatus::Ok;
-  } else if (read == VideoRead::Frame) {
-    return FrameStatus::Ok;
-  }
+  if (read == VideoRead::Frame && !bgr.empty()) return FrameStatus::Ok;
   last_problem_ = path_ + ": frame " + std::to_string(seq) + " does not decode";
   return FrameStatus::Corrupt;
 }

@@ -190,6 +190,15 @@ std::vector<double> raw_ping(int samples) {
   return rtt_us;
 }
 
+struct IdleMemory {
+  double rss_mb, pss_mb, anonymous_mb;
+};
+
+IdleMemory idle_memory(pid_t pid) {
+  const auto mb = [pid](const char* field) { return static_cast<double>(conbe::testing::memory_kb(pid, field)) / 1024.0; };
+  return {mb("Rss"), mb("Pss"), mb("Anonymous")};
+}
+
 /// This executable again as the answering end `mode`; stopped (SIGTERM) when it goes.
 conbe::process::Child spawn_self(const std::string& self, const char* mode) {
   conbe::process::SpawnOptions options;
@@ -216,8 +225,7 @@ int main(int argc, char** argv) {
   const Percentiles r = summarise(raw_ping(samples));
   std::this_thread::sleep_for(std::chrono::seconds(2));
   // The idle component's anchor: the raw pong, idle now (one participant, the same reader and writer).
-  const long raw_rss_kb = conbe::testing::memory_kb(raw.pid(), "Rss"), raw_pss_kb = conbe::testing::memory_kb(raw.pid(), "Pss"),
-             raw_anon_kb = conbe::testing::memory_kb(raw.pid(), "Anonymous");
+  const IdleMemory raw_idle = idle_memory(raw.pid());
   raw.stop(std::chrono::seconds(10));
 
   auto runtime_child = spawn_self(self, "pong-runtime");
@@ -225,18 +233,16 @@ int main(int argc, char** argv) {
   const Percentiles c = summarise(runtime_ping(samples));
   std::this_thread::sleep_for(std::chrono::seconds(2));
   // The pong component, idle now.
-  const long rss_kb = conbe::testing::memory_kb(runtime, "Rss"), pss_kb = conbe::testing::memory_kb(runtime, "Pss"),
-             anon_kb = conbe::testing::memory_kb(runtime, "Anonymous");
+  const IdleMemory idle = idle_memory(runtime);
   runtime_child.stop(std::chrono::seconds(10));
 
   std::printf("ping-pong round trip, %d samples, reliable, same host\n", samples);
   std::printf("  raw Fast DDS     median %7.1f us   p99 %7.1f us\n", r.median_us, r.p99_us);
   std::printf("  conbe runtime    median %7.1f us   p99 %7.1f us   (overhead median %+.1f %%, p99 %+.1f %%)\n",
               c.median_us, c.p99_us, 100.0 * (c.median_us / r.median_us - 1.0), 100.0 * (c.p99_us / r.p99_us - 1.0));
-  const auto mb = [](long kb) { return static_cast<double>(kb) / 1024.0; };
   std::printf("idle component: RSS %.1f MB, PSS %.1f MB, anonymous %.1f MB (the rest of RSS is shared library pages)\n",
-              mb(rss_kb), mb(pss_kb), mb(anon_kb));
+              idle.rss_mb, idle.pss_mb, idle.anonymous_mb);
   std::printf("  raw Fast DDS     RSS %.1f MB, PSS %.1f MB, anonymous %.1f MB (the raw pong, idle: one participant, its reader and writer)\n",
-              mb(raw_rss_kb), mb(raw_pss_kb), mb(raw_anon_kb));
+              raw_idle.rss_mb, raw_idle.pss_mb, raw_idle.anonymous_mb);
   return 0;
 }
