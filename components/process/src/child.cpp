@@ -3,11 +3,14 @@
 #include "conbe/process/environment.hpp"
 
 #include <fcntl.h>
+#include <poll.h>
 #include <signal.h>
+#include <sys/syscall.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
@@ -115,6 +118,9 @@ Child::Child(SpawnOptions options) : stop_grace_(options.stop_grace) {
   }
   close_fd(in_fd);
   close_fd(out_fd);
+  // Close-on-exec; a kernel before 5.3 has none, and wait() then polls. (glibc 2.36's pidfd_open
+  // is declared without extern "C" in <sys/pidfd.h>, so it is called through syscall.)
+  exit_fd_ = static_cast<int>(::syscall(SYS_pidfd_open, pid_, 0));
   if (pipe_fds[0] >= 0) {
     output_fd_ = pipe_fds[0];
     ::fcntl(output_fd_, F_SETFL, O_NONBLOCK);
@@ -122,9 +128,14 @@ Child::Child(SpawnOptions options) : stop_grace_(options.stop_grace) {
 }
 
 Child::Child(Child&& other) noexcept
-    : pid_(other.pid_), stop_grace_(other.stop_grace_), status_(other.status_), output_fd_(other.output_fd_) {
+    : pid_(other.pid_),
+      stop_grace_(other.stop_grace_),
+      status_(other.status_),
+      output_fd_(other.output_fd_),
+      exit_fd_(other.exit_fd_) {
   other.pid_ = -1;
   other.output_fd_ = -1;
+  other.exit_fd_ = -1;
 }
 
 Child& Child::operator=(Child&& other) noexcept {
@@ -134,8 +145,10 @@ Child& Child::operator=(Child&& other) noexcept {
     stop_grace_ = other.stop_grace_;
     status_ = other.status_;
     output_fd_ = other.output_fd_;
+    exit_fd_ = other.exit_fd_;
     other.pid_ = -1;
     other.output_fd_ = -1;
+    other.exit_fd_ = -1;
   }
   return *this;
 }
@@ -145,6 +158,7 @@ Child::~Child() { release(); }
 void Child::release() {
   if (pid_ > 0 && !status_) stop(stop_grace_);
   close_fd(output_fd_);
+  close_fd(exit_fd_);
   pid_ = -1;
 }
 
@@ -160,8 +174,20 @@ std::optional<ExitStatus> Child::poll() {
 }
 
 std::optional<ExitStatus> Child::wait(std::chrono::milliseconds timeout) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (!poll() && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  using std::chrono::steady_clock;
+  const auto deadline = steady_clock::now() + timeout;
+  while (!poll()) {
+    const auto left = deadline - steady_clock::now();
+    if (left <= steady_clock::duration::zero()) break;
+    if (exit_fd_ < 0) {
+      std::this_thread::sleep_for(std::min<steady_clock::duration>(left, std::chrono::milliseconds(5)));
+      continue;
+    }
+    // Rounded up, so that a wait never ends just before its deadline and loops without sleeping.
+    const auto left_ms = std::chrono::ceil<std::chrono::milliseconds>(left).count();
+    pollfd ended{exit_fd_, POLLIN, 0};
+    ::poll(&ended, 1, static_cast<int>(std::min<decltype(left_ms)>(left_ms, 1 << 30)));  // EINTR: look again
+  }
   return status_;
 }
 

@@ -87,6 +87,25 @@ TEST(Child, WaitReturnsNothingWhileItRuns) {
   EXPECT_EQ(c.stop(10s).signal(), SIGTERM);
 }
 
+/// This thread's voluntary context switches so far (each time it went to sleep).
+long voluntary_switches() {
+  std::ifstream status("/proc/thread-self/status");
+  std::string line;
+  while (std::getline(status, line))
+    if (line.rfind("voluntary_ctxt_switches:", 0) == 0) return std::stol(line.substr(line.find(':') + 1));
+  return -1;
+}
+
+TEST(Child, WaitSleepsUntilTheChildEndsInsteadOfPolling) {
+  // A wait that polled every 5 ms would go to sleep about 100 times in the child's half second.
+  Child c = shell("exec sleep 0.5");
+  const long before = voluntary_switches();
+  ASSERT_TRUE(c.wait(20s));
+  const long switches = voluntary_switches() - before;
+  EXPECT_LT(switches, 10) << "the wait woke up " << switches << " times";
+  EXPECT_FALSE(c.wait(20s)->killed());
+}
+
 TEST(Child, StopEndsAChildWithSigterm) {
   Child c = shell("exec sleep 60");
   const ExitStatus s = c.stop(20s);

@@ -60,7 +60,7 @@ class Child {
   void signal(int signo) const;
   /// How it ended, once it has, without blocking.
   std::optional<ExitStatus> poll();
-  /// Waits up to `timeout` for it to end.
+  /// Waits up to `timeout` for it to end: asleep until it does (on a pidfd), not polling.
   std::optional<ExitStatus> wait(std::chrono::milliseconds timeout);
   /// SIGTERM, up to `grace` for it to end, then SIGKILL (and waits for that).
   ExitStatus stop(std::chrono::milliseconds grace);
@@ -78,6 +78,7 @@ class Child {
   std::chrono::milliseconds stop_grace_{5000};
   std::optional<ExitStatus> status_;
   int output_fd_ = -1;
+  int exit_fd_ = -1;  // pidfd_open's: readable once the child has ended (-1: the kernel has none)
 };
 
 }  // namespace conbe::process
