@@ -245,6 +245,7 @@ dds::DataWriter* DdsEntities::create_writer(const std::string& dds_topic, Qos qo
   auto& reliable = wq.reliable_writer_qos();
   const bool diagnostics = qos == Qos::Diagnostics;
   reliable.times.heartbeatPeriod = dds_duration(diagnostics ? kDiagnosticsHeartbeatPeriod : kHeartbeatPeriod);
+  reliable.times.nackSupressionDuration = reliable.times.heartbeatPeriod;
   reliable.disable_heartbeat_piggyback = !diagnostics;
   dds::Topic* t = topic(dds_topic, type);
   size_history(wq, *participant_, type.name);
