@@ -8,7 +8,7 @@ target_include_directories(conbe-test-mute-participant PRIVATE ${CMAKE_SOURCE_DI
 
 conbe_add_gtest(runtime_integration_tests
   SOURCES type_roundtrip_test.cpp node_process_test.cpp two_hosts_test.cpp raw_topics_test.cpp ros_discovery_info_test.cpp
-          unsubscribe_test.cpp pairing_test.cpp
+          unsubscribe_test.cpp pairing_test.cpp writer_wakeups_test.cpp
   LIBS conbe_runtime conbe_test_support
   LABELS integration)
 add_dependencies(runtime_integration_tests conbe-test-talker conbe-test-listener conbe-test-mute-participant conbe-monitor)
