@@ -9,7 +9,7 @@ using conbe::dataset::FrameStatus;
 
 DatasetPlayer::DatasetPlayer(const conbe::dataset::Manifest& manifest, const std::vector<std::string>& cameras,
                              const conbe::vision::VisionConfig& vision, bool loop, int64_t max_pixels,
-                             conbe::vision::FrameDecode decode, std::size_t read_ahead)
+                             conbe::vision::FrameDecode decode, std::size_t read_ahead, double paced_speed)
     : loop_(loop) {
   for (const auto& name : cameras) {
     const bool known = std::any_of(manifest.cameras.begin(), manifest.cameras.end(), [&](const auto& c) { return c.name == name; });
@@ -18,10 +18,14 @@ DatasetPlayer::DatasetPlayer(const conbe::dataset::Manifest& manifest, const std
   for (const auto& c : manifest.cameras) {
     if (!cameras.empty() && std::find(cameras.begin(), cameras.end(), c.name) == cameras.end()) continue;
     Stream s;
+    // A third of a frame period: the chain is done with a frame in 2-3 ms of its 33 (p50, 30 Hz),
+    // and the frame decoded next is due a period after the one still in hand.
+    const auto hold = paced_speed > 0 ? std::chrono::nanoseconds(static_cast<int64_t>(1e9 / c.rate_hz / paced_speed / 3))
+                                      : std::chrono::nanoseconds::zero();
     s.frames = std::make_unique<DecodeAhead>(
         std::make_unique<conbe::dataset::FrameSource>(manifest, c, max_pixels, decode,
                                                       conbe::vision::ImageSize{vision.width_px, vision.height_px}),
-        read_ahead);
+        read_ahead, hold);
     s.processor = std::make_unique<conbe::vision::CameraFrameProcessor>(c.name, c.frame_id, vision);
     streams_.push_back(std::move(s));
     if (frames_per_pass_ >= 0) frames_per_pass_ = c.frames >= 0 ? frames_per_pass_ + c.frames : -1;

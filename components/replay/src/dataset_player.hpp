@@ -32,12 +32,15 @@ struct PlayedFrame {
 
 class DatasetPlayer {
  public:
-  /// Opens every camera of `manifest` named in `cameras` (all when empty). Throws
+  /// Opens every camera of `manifest` named in `cameras` (all when empty). `paced_speed`: the speed
+  /// replay paces the frames at (1: real time; 0: not paced, lockstep or step); paced, each camera's
+  /// next decode holds off a third of its frame period after a frame is taken (DecodeAhead). Throws
   /// std::runtime_error on an unreadable source, a camera not in the dataset, or an empty dataset.
   DatasetPlayer(const conbe::dataset::Manifest& manifest, const std::vector<std::string>& cameras,
                 const conbe::vision::VisionConfig& vision, bool loop,
                 int64_t max_pixels = conbe::vision::kDefaultMaxImagePixels,
-                conbe::vision::FrameDecode decode = conbe::vision::FrameDecode::Full, std::size_t read_ahead = 0);
+                conbe::vision::FrameDecode decode = conbe::vision::FrameDecode::Full, std::size_t read_ahead = 0,
+                double paced_speed = 0.0);
 
   /// The stamp of the next frame, nullopt at the end.
   [[nodiscard]] std::optional<int64_t> peek_stamp_ns();

@@ -9,8 +9,13 @@ namespace conbe::replay {
 
 using conbe::dataset::FrameStatus;
 
-DecodeAhead::DecodeAhead(std::unique_ptr<conbe::dataset::FrameSource> source, std::size_t depth)
-    : source_(std::move(source)), stream_(source_->stream()), decoding_(source_->decoding()), depth_(depth) {
+DecodeAhead::DecodeAhead(std::unique_ptr<conbe::dataset::FrameSource> source, std::size_t depth,
+                         std::chrono::nanoseconds hold_after_take)
+    : source_(std::move(source)),
+      stream_(source_->stream()),
+      decoding_(source_->decoding()),
+      depth_(depth),
+      hold_after_take_(hold_after_take) {
   if (depth_ > 0) thread_ = std::thread([this] { run(); });
 }
 
@@ -51,6 +56,8 @@ DecodedFrame DecodeAhead::take() {
   if (!ready_.empty()) {
     DecodedFrame f = std::move(ready_.front());
     ready_.pop_front();
+    // With a frame still in hand the next decode can wait; with none, the next take() needs it.
+    hold_until_ = ready_.empty() ? std::chrono::steady_clock::time_point() : std::chrono::steady_clock::now() + hold_after_take_;
     lock.unlock();
     changed_.notify_all();  // room for the next
     return f;
@@ -78,6 +85,11 @@ void DecodeAhead::rewind() {
   // Until the thread has rewound, take() waits (at_end_ && !rewind_ is false, ready_ is empty).
 }
 
+std::size_t DecodeAhead::frames_ready() {
+  std::lock_guard lock(mutex_);
+  return ready_.size();
+}
+
 void DecodeAhead::recycle(cv::Mat buffer) {
   if (buffer.empty()) return;
   std::lock_guard lock(mutex_);
@@ -94,6 +106,12 @@ void DecodeAhead::run() {
   for (;;) {
     changed_.wait(lock, [this] { return stopping_ || rewind_ || (!at_end_ && !failure_ && ready_.size() < depth_); });
     if (stopping_) return;
+    if (!rewind_ && std::chrono::steady_clock::now() < hold_until_) {
+      // The frame just taken is on its way through the chain: let it have the cores. A take() may
+      // move the hold on or lift it, so look again once it ends.
+      changed_.wait_until(lock, hold_until_, [this] { return stopping_ || rewind_ || std::chrono::steady_clock::now() >= hold_until_; });
+      continue;
+    }
     const bool rewinding = rewind_;
     const uint64_t generation = generation_;
     cv::Mat buffer = rewinding ? cv::Mat() : take_spare();

@@ -4,13 +4,18 @@
 // right after each publish, on the same core as the chain the publish had just woken, and the two
 // cameras decoded one after the other. Ahead, each camera decodes on its own thread while the
 // chain works, at a lower priority than the chain's threads (nice +kNiceIncrement), so a frame's
-// path to the bus is not delayed by the decoding of the next one. The frames and their order are
-// the FrameSource's, whatever the depth: only when the decoding happens changes.
+// path to the bus is not delayed by the decoding of the next one. A lower priority did not keep the
+// decoding off the chain's cores, though (perf sched: a 0.56 ms decode on one core while the next
+// stage waited 0.4 ms for the other), so in paced play the next decode also holds off for a while
+// after a frame is taken, as long as a decoded frame is still in hand (`hold_after_take`). The
+// frames and their order are the FrameSource's, whatever the depth and the hold: only when the
+// decoding happens changes.
 
 #include "conbe/dataset/frame_source.hpp"
 
 #include <opencv2/core.hpp>
 
+#include <chrono>
 #include <condition_variable>
 #include <cstddef>
 #include <cstdint>
@@ -37,7 +42,10 @@ class DecodeAhead {
   static constexpr int kNiceIncrement = 5;
 
   /// Decodes up to `depth` frames of `source` ahead; 0: each frame on the calling thread, in take().
-  DecodeAhead(std::unique_ptr<conbe::dataset::FrameSource> source, std::size_t depth);
+  /// After a take() that leaves a decoded frame waiting, the next decode starts no sooner than
+  /// `hold_after_take` later (zero: at once); a take() that leaves none lifts the hold.
+  DecodeAhead(std::unique_ptr<conbe::dataset::FrameSource> source, std::size_t depth,
+              std::chrono::nanoseconds hold_after_take = std::chrono::nanoseconds::zero());
   ~DecodeAhead();
   DecodeAhead(const DecodeAhead&) = delete;
   DecodeAhead& operator=(const DecodeAhead&) = delete;
@@ -53,6 +61,8 @@ class DecodeAhead {
   [[nodiscard]] const conbe::dataset::CameraStream& stream() const { return stream_; }
   /// FrameSource::decoding at opening (the same on every pass: the same file).
   [[nodiscard]] const std::string& decoding() const { return decoding_; }
+  /// Decoded frames waiting to be taken.
+  [[nodiscard]] std::size_t frames_ready();
 
  private:
   DecodedFrame decode_one(cv::Mat buffer);
@@ -64,6 +74,7 @@ class DecodeAhead {
   const conbe::dataset::CameraStream stream_;
   const std::string decoding_;
   const std::size_t depth_;
+  const std::chrono::nanoseconds hold_after_take_;
 
   std::mutex mutex_;
   std::condition_variable changed_;
@@ -73,6 +84,7 @@ class DecodeAhead {
   bool at_end_ = false;         // the source gave End: nothing more until rewind()
   bool rewind_ = false;
   uint64_t generation_ = 0;     // rewinds so far
+  std::chrono::steady_clock::time_point hold_until_;  // no decode starts before (set by take())
   bool stopping_ = false;
   std::thread thread_;
 };

@@ -443,8 +443,9 @@ int main(int argc, char** argv) {
               "decoded at 1/2, 1/4 or 1/8, the least still the working size (faster, features differ slightly; "
               "docs/performance.md)")
       .integer("read_ahead", 2, 0, 8, "frames",
-               "frames each camera decodes ahead on a thread of its own, below the chain's priority (nice +5); "
-               "0: each frame decoded on the spin thread when due (the same frames either way)")
+               "frames each camera decodes ahead on a thread of its own, below the chain's priority (nice +5) and, "
+               "paced, a third of a frame period after a frame is taken; 0: each frame decoded on the spin thread "
+               "when due (the same frames either way)")
       .integer("max_image_pixels", conbe::vision::kDefaultMaxImagePixels, 1, int64_t{1} << 31, "px",
                "a frame whose file announces more pixels is corrupt and not decoded");
   std::string position_file;  // removed after a clean end: only a crash leaves it for the restart
@@ -509,7 +510,8 @@ int main(int argc, char** argv) {
       r->player = std::make_unique<conbe::replay::DatasetPlayer>(
           manifest, p.get_strings("cameras"), vision, p.get_bool("loop"), p.get_int("max_image_pixels"),
           conbe::vision::parse_frame_decode(p.get_string("decode")).value(),  // a choice, checked at load
-          static_cast<std::size_t>(p.get_int("read_ahead")));
+          static_cast<std::size_t>(p.get_int("read_ahead")),
+          r->mode == ReplayMode::Realtime || r->mode == ReplayMode::Scaled ? r->speed : 0.0);
       for (std::size_t i = 0; i < r->player->camera_count(); ++i)
         node.log().info("camera ", r->player->camera(i).name, ": frames decoded ", r->player->decoding(i));
       r->dataset_name = "'" + manifest.name + "' (" + manifest.folder + ")";

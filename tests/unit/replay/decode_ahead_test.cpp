@@ -7,6 +7,7 @@
 
 #include "conbe/dataset/dataset_writer.hpp"
 #include "conbe/dataset/manifest.hpp"
+#include "conbe/testing/process.hpp"
 #include "conbe/testing/temp_dir.hpp"
 
 #include <gtest/gtest.h>
@@ -17,6 +18,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 using conbe::dataset::FrameStatus;
@@ -143,6 +145,26 @@ TEST(DecodeAhead, TakesInOrderRewindsAndStopsWhileFramesWaitUntaken) {
   ahead.rewind();  // frames 2.. were decoded ahead: dropped
   EXPECT_EQ(ahead.take().seq, 0u);
   // The destructor stops the thread with frames decoded and not taken.
+}
+
+TEST(DecodeAhead, HoldsTheNextDecodeAfterATakeWhileADecodedFrameIsStillInHand) {
+  using namespace std::chrono_literals;
+  const conbe::testing::TempDir dir;
+  const std::string folder = write_dataset(dir, conbe::dataset::FrameFormat::Avi, 6);
+  const auto manifest = conbe::dataset::load_manifest(folder);
+  DecodeAhead ahead(std::make_unique<conbe::dataset::FrameSource>(manifest, manifest.cameras[0]), 2, 1h);
+  const auto ready = [&ahead](std::size_t n) {
+    return conbe::testing::wait_until([&] { return ahead.frames_ready() == n; }, 20s);
+  };
+  ASSERT_TRUE(ready(2));  // nothing taken yet: no hold
+  EXPECT_EQ(ahead.take().seq, 0u);
+  std::this_thread::sleep_for(300ms);
+  EXPECT_EQ(ahead.frames_ready(), 1u) << "frame 2 was decoded while frame 1 was still in hand";
+  EXPECT_EQ(ahead.take().seq, 1u);  // none left in hand: the hold is lifted
+  ASSERT_TRUE(ready(2)) << "the decode did not go on once no decoded frame was left";
+  EXPECT_EQ(ahead.take().seq, 2u);
+  EXPECT_EQ(ahead.take().seq, 3u);
+  // The destructor ends the thread in the middle of an hour's hold.
 }
 
 TEST(DecodeAhead, ASourceThatCannotOpenAgainAtARewindIsReported) {
