@@ -9,6 +9,7 @@ add_library(conbe_vision STATIC
   src/features_json.cpp
   src/feeling_distance.cpp
   src/image_codecs.cpp
+  src/opencv_threads.cpp
   src/reduced_decode.cpp
   src/vision_config_yaml.cpp)
 target_include_directories(conbe_vision PUBLIC include)

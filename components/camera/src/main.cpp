@@ -11,6 +11,7 @@
 #include "conbe/runtime/time.hpp"
 #include "conbe/vision/camera_frame_processor.hpp"
 #include "conbe/vision/image_msg.hpp"
+#include "conbe/vision/opencv_threads.hpp"
 #include "conbe/vision/vision_config_yaml.hpp"
 
 #include <opencv2/imgproc.hpp>
@@ -81,6 +82,7 @@ conbe::rt::Interface declared_topics() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  conbe::vision::run_opencv_on_calling_threads();
   conbe::rt::Parameters params;
   params.choice("camera", "hand", {"head", "hand"}, "head or hand: publishes features/<camera>")
       .text("frame_id", std::string(""), "header.frame_id (default <camera>_camera)")

@@ -19,6 +19,7 @@
 #include "conbe/runtime/throttled_log.hpp"
 #include "conbe/runtime/time.hpp"
 #include "conbe/vision/image_msg.hpp"
+#include "conbe/vision/opencv_threads.hpp"
 #include "conbe/vision/vision_config_yaml.hpp"
 #include "conbe/record/frame_stamp.hpp"
 #include "conbe/runtime/schema_registry.hpp"
@@ -403,6 +404,7 @@ std::vector<std::string> launch_graph_topics(const std::string& file) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  conbe::vision::run_opencv_on_calling_threads();
   conbe::rt::Parameters params;
   params.text("dataset", std::string(""), "dataset folder or its manifest.yaml (docs/dataset.md)")
       .text("recording", std::string(""),
