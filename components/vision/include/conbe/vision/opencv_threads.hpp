@@ -1,8 +1,8 @@
 #pragma once
 // OpenCV's own worker threads, off. The vision works on 80x60 frames (the thesis's size), where
 // handing a resize or a labelling to TBB's workers costs more than it saves: in the sim robot's
-// replay, TBB's spinning workers (sched_yield, futex waits) were 5-6 % of the process, woke cores
-// the chain's next stage was waiting for, and the work itself is tens of microseconds a frame.
+// replay, TBB's workers spinning for work (libtbb, sched_yield) were 5-6 % of the process, and
+// without them the whole robot's frame -> bus p50 went from 2.4 to 1.9 ms (docs/performance.md).
 // A process that runs the vision (conbe-replay, conbe-camera) calls this once, before any frame.
 
 namespace conbe::vision {
