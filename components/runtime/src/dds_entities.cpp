@@ -245,6 +245,10 @@ dds::DataWriter* DdsEntities::create_writer(const std::string& dds_topic, Qos qo
   auto& reliable = wq.reliable_writer_qos();
   const bool diagnostics = qos == Qos::Diagnostics;
   reliable.times.heartbeatPeriod = dds_duration(diagnostics ? kDiagnosticsHeartbeatPeriod : kHeartbeatPeriod);
+  // Fast DDS restarts each remote reliable reader's NACK-suppression timer at every send; at its
+  // default of 0 the timer fires and stops each time, so every sample woke the writer's event thread
+  // once per reader, in the middle of the publish (docs/performance.md, "NACK suppression"). For a
+  // period, a NACK of a sample still under way is ignored: a lost one is repaired a period later.
   reliable.times.nackSupressionDuration = reliable.times.heartbeatPeriod;
   reliable.disable_heartbeat_piggyback = !diagnostics;
   dds::Topic* t = topic(dds_topic, type);
