@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <limits>
 #include <stdexcept>
 #include <thread>
 
@@ -185,8 +186,9 @@ std::optional<ExitStatus> Child::wait(std::chrono::milliseconds timeout) {
     }
     // Rounded up, so that a wait never ends just before its deadline and loops without sleeping.
     const auto left_ms = std::chrono::ceil<std::chrono::milliseconds>(left).count();
+    const auto poll_ms = static_cast<int>(std::min<decltype(left_ms)>(left_ms, std::numeric_limits<int>::max()));
     pollfd ended{exit_fd_, POLLIN, 0};
-    ::poll(&ended, 1, static_cast<int>(std::min<decltype(left_ms)>(left_ms, 1 << 30)));  // EINTR: look again
+    ::poll(&ended, 1, poll_ms);  // EINTR: look again
   }
   return status_;
 }

@@ -231,8 +231,7 @@ template <class EntityQos> void size_history(EntityQos& q, dds::DomainParticipan
 
 }  // namespace
 
-dds::DataWriter* DdsEntities::create_writer(const std::string& dds_topic, Qos qos, const TypeInfo& type) {
-  std::lock_guard lock(mutex_);
+dds::DataWriterQos writer_qos(Qos qos) {
   dds::DataWriterQos wq = dds::DATAWRITER_QOS_DEFAULT;
   apply_common(wq, qos);
   // Sensor writers offer reliability, which their best-effort readers do not ask for (they still get
@@ -251,6 +250,18 @@ dds::DataWriter* DdsEntities::create_writer(const std::string& dds_topic, Qos qo
   // period, a NACK of a sample still under way is ignored: a lost one is repaired a period later.
   reliable.times.nackSupressionDuration = reliable.times.heartbeatPeriod;
   reliable.disable_heartbeat_piggyback = !diagnostics;
+  return wq;
+}
+
+dds::DataReaderQos reader_qos(Qos qos) {
+  dds::DataReaderQos rq = dds::DATAREADER_QOS_DEFAULT;
+  apply_common(rq, qos);
+  return rq;
+}
+
+dds::DataWriter* DdsEntities::create_writer(const std::string& dds_topic, Qos qos, const TypeInfo& type) {
+  std::lock_guard lock(mutex_);
+  dds::DataWriterQos wq = writer_qos(qos);
   dds::Topic* t = topic(dds_topic, type);
   size_history(wq, *participant_, type.name);
   dds::DataWriter* w = publisher_->create_datawriter(t, wq);
@@ -261,8 +272,7 @@ dds::DataWriter* DdsEntities::create_writer(const std::string& dds_topic, Qos qo
 dds::DataReader* DdsEntities::create_reader(const std::string& dds_topic, Qos qos, const TypeInfo& type,
                                             dds::DataReaderListener* listener) {
   std::lock_guard lock(mutex_);
-  dds::DataReaderQos rq = dds::DATAREADER_QOS_DEFAULT;
-  apply_common(rq, qos);
+  dds::DataReaderQos rq = reader_qos(qos);
   rq.history().depth = std::max(rq.history().depth, min_reader_depth_);
   dds::Topic* t = topic(dds_topic, type);
   size_history(rq, *participant_, type.name);

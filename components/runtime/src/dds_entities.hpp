@@ -33,6 +33,13 @@ namespace conbe::rt::detail {
 /// Depth of the pipeline topics' history (see qos.hpp); lockstep replay keeps fewer frames in flight.
 inline constexpr int kPipelineDepth = 32;
 
+/// The QoS of a writer and of a reader of the profile `qos`, as DdsEntities creates them (then
+/// with the reader's depth raised for deep receive buffers, and a history allocated sample by sample
+/// for a type that is not plain). The one definition, which the benchmarks' raw Fast DDS anchors use
+/// too, so that an anchor differs from the runtime in the runtime only.
+[[nodiscard]] eprosima::fastdds::dds::DataWriterQos writer_qos(Qos qos);
+[[nodiscard]] eprosima::fastdds::dds::DataReaderQos reader_qos(Qos qos);
+
 /// A duration as Fast DDS takes it (seconds and nanoseconds); a negative one as zero.
 [[nodiscard]] inline eprosima::fastrtps::Duration_t dds_duration(std::chrono::nanoseconds d) {
   const int64_t ns = std::max<int64_t>(0, d.count());

@@ -1,5 +1,5 @@
 // conbe-bench-pingpong: round trip between two processes through the component runtime, beside a
-// raw Fast DDS ping-pong (same type, same QoS) in the same run; and the RSS of an idle component
+// raw Fast DDS ping-pong (same type, the runtime's own QoS: dds_entities.hpp) in the same run; and the RSS of an idle component
 // beside the raw pong's, idle too.
 //   conbe-bench-pingpong [SAMPLES]        (default 10000)
 // The pong side is this same executable started as a child ("pong-runtime" / "pong-raw").
@@ -7,6 +7,7 @@
 #include "conbe/runtime/node.hpp"
 #include "conbe/runtime/command_line.hpp"
 #include "conbe/testing/proc_stats.hpp"
+#include "dds_entities.hpp"  // the runtime's QoS of a profile, for the raw anchor
 
 #include <CLI/CLI.hpp>
 
@@ -113,13 +114,6 @@ struct RawEndpoints {
   fdds::DataReader* reader = nullptr;
 };
 
-template <class EntityQos> void bench_qos(EntityQos& q) {
-  q.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
-  q.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
-  q.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
-  q.history().depth = 32;
-}
-
 RawEndpoints raw_endpoints(const char* out_topic, const char* in_topic, fdds::DataReaderListener* listener) {
   const int domain = std::getenv("ROS_DOMAIN_ID") ? std::atoi(std::getenv("ROS_DOMAIN_ID")) : 0;
   RawEndpoints e;
@@ -129,10 +123,10 @@ RawEndpoints raw_endpoints(const char* out_topic, const char* in_topic, fdds::Da
   type.register_type(e.participant);
   auto* out = e.participant->create_topic(out_topic, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
   auto* in = e.participant->create_topic(in_topic, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
-  fdds::DataWriterQos wq = fdds::DATAWRITER_QOS_DEFAULT;
-  bench_qos(wq);
-  fdds::DataReaderQos rq = fdds::DATAREADER_QOS_DEFAULT;
-  bench_qos(rq);
+  // The runtime's own Pipeline QoS (heartbeats, NACK suppression included): the anchor differs from
+  // the runtime's ping-pong in the runtime only.
+  const fdds::DataWriterQos wq = conbe::rt::detail::writer_qos(conbe::rt::Qos::Pipeline);
+  const fdds::DataReaderQos rq = conbe::rt::detail::reader_qos(conbe::rt::Qos::Pipeline);
   e.writer = e.participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT)->create_datawriter(out, wq);
   e.reader = e.participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT)->create_datareader(in, rq, listener);
   return e;
