@@ -25,6 +25,9 @@ const state = {
   targets: {}, states: {}, servos: null, health: new Map(), images: new Map(),
   maps: { behavior: null, emotion: null }, factors: null,
   features: { head: [], hand: [] },  // the newest few of each camera, to pair an image with its frame's blobs
+  // A camera image drawn before its frame's features came (they queue behind older ones on a page
+  // that fell behind, while images are latest-only): drawn again with its blobs once they are here.
+  awaitingFeatures: new Map(),
   blobsDrawn: { head: null, hand: null, total: { head: 0, hand: 0 } },
   statuses: [],  // the bridge's status messages to this page (drops, errors), the newest 20
   links: null,  // conbe-motion's link_lengths_m (getParameters)
@@ -203,17 +206,26 @@ function draw() {
   const levels = ["OK", "WARN", "ERROR", "STALE"];
   table($("health"), [...state.health.values()].sort((a, b) => a.name.localeCompare(b.name)).map((h) =>
     `<tr class="level${h.level}"><td>${h.name}</td><td>${levels[h.level] ?? h.level}</td><td>${escape(h.message)}</td><td>${escape(h.hardware_id)}</td></tr>`));
-  for (const [topic, decode] of state.images) {
-    const image = decode();
-    const camera = topic.startsWith("/conbe/image/") ? topic.split("/").pop() : null;
-    const features = camera ? featuresOf(topic, image) : null;
-    const drawn = drawImage($(camera ? "cameras" : "images"), topic, image, features);
-    if (camera && features) {
-      state.blobsDrawn[camera] = { seq: Number(features.frame.seq), blobs: drawn };
-      state.blobsDrawn.total[camera] += drawn;
-    }
-  }
+  for (const [topic, decode] of state.images) drawCameraOrImage(topic, decode());
   state.images.clear();
+  for (const [topic, image] of state.awaitingFeatures)
+    if (featuresOf(topic, image)) drawCameraOrImage(topic, image);
+}
+
+/// An image; a camera's with the blobs of its own frame when that frame's features are here, else
+/// alone until they come (awaitingFeatures).
+function drawCameraOrImage(topic, image) {
+  const camera = topic.startsWith("/conbe/image/") ? topic.split("/").pop() : null;
+  const features = camera ? featuresOf(topic, image) : null;
+  const drawn = drawImage($(camera ? "cameras" : "images"), topic, image, features);
+  if (!camera) return;
+  if (!features) {
+    state.awaitingFeatures.set(topic, image);
+    return;
+  }
+  state.awaitingFeatures.delete(topic);
+  state.blobsDrawn[camera] = { seq: Number(features.frame.seq), blobs: drawn };
+  state.blobsDrawn.total[camera] += drawn;
 }
 
 function escape(text) {
