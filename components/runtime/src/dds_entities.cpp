@@ -44,6 +44,15 @@ constexpr std::chrono::milliseconds kHeartbeatPeriod{250};
 // /diagnostics keeps the piggyback (one sample a second per component): a component's final status,
 // sent as it stops, is acknowledged at once instead of a period later (NodeImpl::publish_final_diagnostics).
 constexpr std::chrono::milliseconds kDiagnosticsHeartbeatPeriod{100};
+// Fast DDS restarts each remote reliable reader's NACK-suppression timer at every send; at its
+// default of 0 the timer fires and stops each time, so every sample woke the writer's event thread
+// once per reader, in the middle of the publish (docs/performance.md, "NACK suppression"). While it
+// runs, a NACK of a sample sent that recently is ignored, and its repair waits for the next
+// heartbeat. 100 ms keeps the timer running across three samples of a 30 Hz topic and delays few
+// repairs: a reader that matched a writer late NACKs the samples it missed, and a whole heartbeat
+// period (250 ms, first tried) pushed such a repair close to the end of a 32-deep history at 30 Hz
+// (1.07 s): one recording run here lost a late-matched recorder's first 11 frames.
+constexpr std::chrono::milliseconds kNackSuppression{100};
 
 rtps::Locator_t udp_locator(const std::string& address, uint32_t port) {
   rtps::Locator_t loc;
@@ -244,11 +253,7 @@ dds::DataWriterQos writer_qos(Qos qos) {
   auto& reliable = wq.reliable_writer_qos();
   const bool diagnostics = qos == Qos::Diagnostics;
   reliable.times.heartbeatPeriod = dds_duration(diagnostics ? kDiagnosticsHeartbeatPeriod : kHeartbeatPeriod);
-  // Fast DDS restarts each remote reliable reader's NACK-suppression timer at every send; at its
-  // default of 0 the timer fires and stops each time, so every sample woke the writer's event thread
-  // once per reader, in the middle of the publish (docs/performance.md, "NACK suppression"). For a
-  // period, a NACK of a sample still under way is ignored: a lost one is repaired a period later.
-  reliable.times.nackSupressionDuration = reliable.times.heartbeatPeriod;
+  reliable.times.nackSupressionDuration = dds_duration(kNackSuppression);
   reliable.disable_heartbeat_piggyback = !diagnostics;
   return wq;
 }
