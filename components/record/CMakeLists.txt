@@ -1,7 +1,7 @@
 # conbe-record: every topic to MCAP (components/mcap) through the topics-as-bytes API; the pure
 # part (filter, stamps, the queue and writer thread, metadata) is a library tested without DDS.
 if(TARGET conbe_mcap)
-  add_library(conbe_record STATIC src/frame_stamp.cpp src/recording.cpp src/run_metadata.cpp src/topic_filter.cpp)
+  add_library(conbe_record STATIC src/frame_stamp.cpp src/recording.cpp src/run_metadata.cpp)
   target_include_directories(conbe_record PUBLIC include)
   target_link_libraries(conbe_record PUBLIC conbe_mcap PRIVATE yaml-cpp Threads::Threads)
 

@@ -24,7 +24,7 @@ target_include_directories(conbe_shm PUBLIC include)
 # Declared interfaces (a component's topics, type names, QoS) and the topic graph they make, without
 # DDS: the runtime checks a Node against its interface; the launcher, the keystore, replay and
 # conbe-report read them.
-add_library(conbe_interface STATIC src/interface.cpp src/topic_graph.cpp src/interface_query.cpp)
+add_library(conbe_interface STATIC src/interface.cpp src/topic_graph.cpp src/interface_query.cpp src/topic_filter.cpp)
 target_include_directories(conbe_interface PUBLIC include)
 target_link_libraries(conbe_interface PUBLIC conbe_config PRIVATE conbe_process nlohmann_json::nlohmann_json)
 

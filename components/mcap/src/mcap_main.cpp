@@ -4,7 +4,7 @@
 //   conbe-mcap cat FILE --topic T [--json]  the messages of topic T (a pattern; relative: under /conbe), decoded as JSON lines; exit 1 when none
 #include "conbe/mcap/compression.hpp"
 #include "conbe/mcap/reader.hpp"
-#include "conbe/record/topic_filter.hpp"
+#include "conbe/runtime/topic_filter.hpp"
 #include "conbe/runtime/command_line.hpp"
 #include "conbe/runtime/raw_json.hpp"
 #include "conbe/runtime/schema_registry.hpp"
@@ -101,7 +101,7 @@ int check(const std::string& file) {
 int cat(const std::string& file, const std::string& topic, bool json) {
   const Reader reader = Reader::open(file);
   // As conbe-record's --topics: a name without a leading '/' is under /conbe ("emotion").
-  const conbe::record::TopicFilter filter({topic});
+  const conbe::rt::TopicFilter filter({topic});
   uint64_t shown = 0;
   reader.scan([&](const MessageView& m) {
     if (!filter.matches(m.channel.topic)) return;

@@ -6,7 +6,7 @@
 #include "conbe/record/frame_stamp.hpp"
 #include "conbe/record/recording.hpp"
 #include "conbe/record/run_metadata.hpp"
-#include "conbe/record/topic_filter.hpp"
+#include "conbe/runtime/topic_filter.hpp"
 #include "conbe/runtime/command_line.hpp"
 #include "conbe/runtime/declared_topics.hpp"
 #include "conbe/runtime/node.hpp"
@@ -96,7 +96,7 @@ int recover_main(int argc, char** argv) {
 struct Recorder {
   conbe::rt::Node* node = nullptr;
   std::unique_ptr<conbe::record::Recording> recording;
-  conbe::record::TopicFilter filter{{}};
+  conbe::rt::TopicFilter filter{{}};
   std::set<std::string> subscribed;       // DDS topics
   std::set<std::string> refused;          // topics without a schema (warned once)
   bool progress_tty = false;
@@ -109,7 +109,7 @@ struct Recorder {
     const auto endpoints = node->endpoints();
     for (const auto& e : endpoints) {
       if (!e.is_publisher || subscribed.count(e.topic)) continue;
-      const std::string topic = conbe::record::ros_topic_of(e.topic);
+      const std::string topic = conbe::rt::ros_topic_of(e.topic);
       if (topic.empty() || !filter.matches(topic)) continue;
       const conbe::rt::Schema* schema = conbe::rt::find_schema(e.type_name);
       if (!schema) {
@@ -184,6 +184,11 @@ int main(int argc, char** argv) {
   auto options = conbe::rt::NodeOptions::described("Records every topic (or --topics) to an MCAP file, as ros2 bag record does");
   options.heartbeat = false;  // the heartbeat decodes diagnostics; the recorder takes them as bytes
   options.interface = declared_topics();
+  // Announced: a replay (or any component that waits for its pairs) holds its first frame until our
+  // readers of its topics matched its writers, so that a recording started first misses none.
+  options.records = [&](const conbe::rt::Parameters& p) {
+    return conbe::rt::TopicFilter(!topics_flag.empty() ? topics_flag : p.get_strings("topics"));
+  };
   // Outside lockstep's window: a descheduled recorder must not lose what comes meanwhile.
   options.deep_receive_buffers = true;
   options.command_line = [&](CLI::App& app) {
@@ -196,7 +201,7 @@ int main(int argc, char** argv) {
     auto r = std::make_shared<Recorder>();
     r->node = &node;
     r->output = !output_flag.empty() ? output_flag : !p.get_string("output").empty() ? p.get_string("output") : default_output();
-    r->filter = conbe::record::TopicFilter(!topics_flag.empty() ? topics_flag : p.get_strings("topics"));
+    r->filter = options.records(p);
     r->progress_tty = p.get_bool("progress") && isatty(STDERR_FILENO);
     if (p.get_bool("progress"))
       r->log_period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
@@ -215,9 +220,9 @@ int main(int argc, char** argv) {
     node.log().info("recording to ", r->output, " (", p.get_string("compression"), ")");
 
     r->discover();
-    // At once on a change of the graph: a replay that gates on every pair plays its first frame as
-    // soon as we report ours, and our readers of its topics must be there by then. The period stays
-    // as a backstop.
+    // At once on a change of the graph: a replay holds its first frame until our readers of its
+    // topics matched (NodeOptions::records), and the sooner they exist the sooner it plays. The
+    // period stays as a backstop.
     node.on_graph_change([r] { r->discover(); });
     node.every(std::chrono::milliseconds(static_cast<int64_t>(p.get_double("discovery_period_s") * 1000)), [r] { r->discover(); });
     node.every(std::chrono::seconds(1), [r] { r->report(false); });

@@ -1,6 +1,6 @@
 #include "recording_player.hpp"
 
-#include "conbe/record/topic_filter.hpp"
+#include "conbe/runtime/topic_filter.hpp"
 
 #include <stdexcept>
 
@@ -16,7 +16,7 @@ RecordingPlayer::RecordingPlayer(const std::string& file, const std::vector<std:
     : topic_of_channel_(65536, -1), read_ahead_bytes_(read_ahead_bytes) {
   const auto summary = mcap::Reader::open(file).read_summary();
   if (!summary) throw std::runtime_error(file + " has no summary (conbe-record --recover " + file + " writes one)");
-  const record::TopicFilter filter(patterns);
+  const rt::TopicFilter filter(patterns);
   for (const auto& [id, ch] : summary->channels) {
     if (!filter.matches(ch.topic) || ch.message_encoding != "cdr") continue;
     const auto schema = summary->schemas.find(ch.schema_id);

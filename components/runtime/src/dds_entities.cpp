@@ -74,6 +74,8 @@ dds::DomainParticipantQos participant_qos(const std::string& name, const DdsConf
   announced.emplace_back("conbe.restartable", self.restartable ? "1" : "0", true);
   announced.emplace_back("conbe.observer", observer ? "1" : "0", true);
   announced.emplace_back("conbe.started_ns", std::to_string(self.started_ns), true);
+  // For a component about to publish its first sample: wait for this recorder's readers (wait_until_paired).
+  if (self.records) announced.emplace_back("conbe.records", self.records->announced(), true);
   if (security)
     for (const auto& [key, value] : security->participant_properties()) qos.properties().properties().emplace_back(key, value);
 

@@ -1,5 +1,7 @@
 #include "discovery_graph.hpp"
 
+#include "conbe/runtime/schema_registry.hpp"
+
 #include <sstream>
 
 namespace conbe::rt::detail {
@@ -150,6 +152,7 @@ std::vector<PairingPeer> DiscoveryGraph::pairing_peers(const std::string& self_p
     if (!secured && !p.identity.empty()) peer.refused = true;
     peer.paired = paired_.count(prefix) > 0;
     unmatched_endpoints(self_prefix, prefix, peer);
+    if (p.records) unrecorded_writer(self_prefix, prefix, *p.records, peer);
     out.push_back(peer);
   }
   return out;
@@ -161,6 +164,24 @@ bool DiscoveryGraph::has_writer(const std::string& prefix, const std::string& to
   for (auto e = endpoints_.lower_bound(prefix); e != endpoints_.end() && starts_with(e->first, prefix); ++e)
     if (e->second.is_publisher && e->second.topic == topic) return true;
   return false;
+}
+
+void DiscoveryGraph::unrecorded_writer(const std::string& self_prefix, const std::string& peer_prefix,
+                                       const TopicFilter& records, PairingPeer& peer) const {
+  if (self_prefix.empty() || self_prefix == peer_prefix) return;
+  for (auto l = endpoints_.lower_bound(self_prefix); l != endpoints_.end() && starts_with(l->first, self_prefix); ++l) {
+    const auto& [local_id, local] = *l;
+    // What conbe-record records: a writer's ROS topic that its filter keeps, of a type it has a schema for.
+    const std::string ros_topic = ros_topic_of(local.topic);
+    if (!local.is_publisher || ros_topic.empty() || !records.matches(ros_topic) || !find_schema(local.type_name)) continue;
+    // The peer's endpoints' GUIDs all start with its prefix: the first pair of this writer at or after
+    // it is one of them if any is.
+    const auto m = matched_.lower_bound({local_id, peer_prefix});
+    if (m == matched_.end() || m->first != local_id || !starts_with(m->second, peer_prefix)) {
+      peer.unrecorded = local.topic;
+      return;
+    }
+  }
 }
 
 void DiscoveryGraph::unmatched_endpoints(const std::string& self_prefix, const std::string& peer_prefix,

@@ -8,6 +8,7 @@
 
 #include "conbe/runtime/node.hpp"
 #include "conbe/runtime/qos.hpp"
+#include "conbe/runtime/topic_filter.hpp"
 #include "pairing_watch.hpp"
 
 #include <fastdds/rtps/common/Guid.h>
@@ -18,6 +19,7 @@
 #include <functional>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -34,6 +36,7 @@ struct ParticipantRecord {
   bool restartable = false;  // conbe.restartable: its launcher restarts it on failure
   bool observer = false;     // conbe.observer: a monitoring participant (NodeOptions::observer)
   int64_t started_ns = 0;    // conbe.started_ns: when its participant was created (wall clock)
+  std::optional<TopicFilter> records = std::nullopt;  // conbe.records: a recorder, and what it records (NodeOptions::records)
 };
 
 /// "01.0f.aa.bb.cc.dd.ee.ff.00.11.22.33|0.0.1.3", as Fast DDS prints a GUID (EndpointInfo::guid).
@@ -96,6 +99,10 @@ class DiscoveryGraph {
   /// The oldest endpoint pair of this participant and `peer_prefix` that should match and has not
   /// (into peer.unmatched_since / unmatched). Under mutex_.
   void unmatched_endpoints(const std::string& self_prefix, const std::string& peer_prefix, PairingPeer& peer) const;
+  /// The first of this participant's writers that the recorder `peer_prefix` records (`records`) and
+  /// whose topic none of its readers has matched yet (into peer.unrecorded). Under mutex_.
+  void unrecorded_writer(const std::string& self_prefix, const std::string& peer_prefix, const TopicFilter& records,
+                         PairingPeer& peer) const;
   void changed() {
     ++generation_;
     cv_.notify_all();

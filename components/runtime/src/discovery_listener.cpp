@@ -38,6 +38,7 @@ void DiscoveryListener::on_participant_discovery(dds::DomainParticipant*, rtps::
     if (prop.first() == "conbe.restartable") rec.restartable = prop.second() == "1";
     if (prop.first() == "conbe.observer") rec.observer = prop.second() == "1";
     if (prop.first() == "conbe.started_ns") rec.started_ns = std::atoll(prop.second().c_str());
+    if (prop.first() == "conbe.records") rec.records = TopicFilter::from_announced(prop.second());
   }
   // PKI-DH's identity token (DDS Security 1.1, 9.3.2.1): the subject of the certificate it will
   // authenticate with. Only a claim until onParticipantAuthentication says AUTHORIZED.

@@ -55,6 +55,7 @@ NodeImpl::NodeImpl(std::string name, Parameters params, int argc, char** argv, c
   // Set by conbe-launch for a component it restarts on failure (pairing_watch.hpp).
   if (const char* restartable = std::getenv("CONBE_RESTARTABLE")) self_.restartable = std::string(restartable) == "1";
   self_.started_ns = wall_clock_ns();
+  if (options_.records) self_.records = options_.records(params_);
   if (const char* peers = std::getenv("CONBE_LAUNCH_PEERS")) {
     auto pids = parse_pids(peers);
     if (!pids) throw ConfigError(std::string("$CONBE_LAUNCH_PEERS: expected pids separated by commas, got '") + peers + "'");
@@ -459,11 +460,22 @@ bool NodeImpl::wait_until_paired(std::chrono::milliseconds timeout) {
   while (!executor_.stopped()) {
     bool all = true;
     std::set<long> launch_peers_seen;
+    std::optional<std::string> unrecorded;
     for (const auto& p : graph_.pairing_peers(guid_prefix(dds_->participant_guid()), secured_)) {
       all = all && ((p.paired && !p.unmatched_since) || !p.conbe || p.refused || p.host != self_.host);
       if (p.conbe && p.host == self_.host && launch_peers_.count(p.pid)) launch_peers_seen.insert(p.pid);
+      // A recorder, on any host, subscribes to our writers' topics once it has seen them: the first
+      // sample waits for its readers (NodeOptions::records).
+      if (!p.unrecorded.empty() && !p.refused && !unrecorded)
+        unrecorded = p.name + " (pid " + std::to_string(p.pid) + ") records " + ros_topic_of(p.unrecorded) +
+                     " and its reader has not matched our writer yet";
     }
+    all = all && !unrecorded;
     const auto now = std::chrono::steady_clock::now();
+    if (unrecorded && now >= all_announced + std::chrono::seconds(3) && now >= gate_reported_at_ + std::chrono::seconds(5)) {
+      log_.warn("waiting before the first sample: ", *unrecorded);
+      gate_reported_at_ = now;
+    }
     // Every component the launcher started before this one is known: none is left to announce itself.
     if (!launch_peers_.empty() && launch_peers_seen == launch_peers_) all_announced = std::min(all_announced, now);
     if (all && now >= all_announced && gate_source_) {

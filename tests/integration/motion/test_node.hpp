@@ -17,11 +17,11 @@ namespace conbe::testing {
 
 class TestNode {
  public:
-  explicit TestNode(const std::string& name) : name_(name) {
+  /// `options`: what the test's participant announces (a recorder's NodeOptions::records).
+  explicit TestNode(const std::string& name, rt::NodeOptions options = {}) : name_(name) {
     std::vector<std::string> args{name};
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
-    rt::NodeOptions options;
     options.install_signal_handlers = false;
     options.heartbeat = false;
     node_ = std::make_unique<rt::Node>(name, rt::Parameters{}, static_cast<int>(argv.size()), argv.data(), options);

@@ -98,6 +98,33 @@ TEST_F(RecordingReplay, AllPlaysEveryMessageInOrderAsRecorded) {
   EXPECT_EQ(hand[3].frame().source_publish_time_ns(), 42) << "the recorded bytes, not a new publish time";
 }
 
+// A recorder subscribes to a topic only once discovery shows it a writer of it, so a replay that
+// played at once would play its first frames before the readers of a recorder started first were
+// there (RecordReplay lost a late-matched recorder's first 11 frames of each camera that way). The
+// recorder announces what it records (NodeOptions::records): replay holds its first frame until
+// the recorder's readers of its topics matched. This recorder subscribes only once replay says it
+// is waiting for it; then it gets every frame.
+TEST_F(RecordingReplay, HoldsItsFirstFrameUntilARecorderOfItsTopicsHasSubscribed) {
+  conbe::rt::NodeOptions options;
+  options.records = [](const conbe::rt::Parameters&) { return conbe::rt::TopicFilter({"features/*"}); };
+  conbe::testing::TestNode recorder("slow_recorder", options);
+  Process replay({bin("conbe-replay"), "--all", file, "mode:=scaled", "speed:=10"});
+  ASSERT_TRUE(replay.wait_for_output("waiting before the first sample: slow_recorder", 60s)) << replay.output();
+  EXPECT_EQ(replay.output().find("playing"), std::string::npos) << replay.output();
+  std::vector<Features> head, hand;
+  recorder.collect("features/head", conbe::rt::Qos::Pipeline, head);
+  recorder.collect("features/hand", conbe::rt::Qos::Pipeline, hand);
+  recorder.start();
+  ASSERT_EQ(replay.wait(60s), 0) << replay.output();
+  EXPECT_NE(replay.output().find("done: 24 recorded messages published"), std::string::npos) << replay.output();
+  ASSERT_TRUE(recorder.wait(5s, [&] { return hand.size() == kFrames && head.size() == kFrames; })) << hand.size() << " " << head.size();
+  std::lock_guard lock(recorder.mutex());
+  std::vector<uint64_t> all(kFrames);
+  std::iota(all.begin(), all.end(), 0);
+  EXPECT_EQ(seqs(hand), all);
+  EXPECT_EQ(seqs(head), all);
+}
+
 // A component that discovery shows but that never paired with replay would miss every frame
 // (issue 13: Fast DDS left such a pair stalled): replay plays none until it paired, and, restarted
 // on failure, leaves to come back as a new participant (pairing_watch.hpp). The peer here is the

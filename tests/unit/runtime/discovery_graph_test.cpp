@@ -232,6 +232,49 @@ TEST(DiscoveryGraphPairing, APeerKeepsItsFirstSightingAndIsPairedOnceAnEndpointO
   EXPECT_EQ(graph.pairing_peers(conbe::rt::detail::guid_prefix(guid(3, 0)), true).size(), 1u);
 }
 
+// A recorder subscribes to a topic only once it has seen a writer of it: until its reader matched
+// each of our writers on a topic it records (conbe.records), it is unrecorded.
+TEST(DiscoveryGraphPairing, ARecorderWaitsForItsReaderOfEachOfOurWritersOnATopicItRecords) {
+  DiscoveryGraph graph;
+  ParticipantRecord self_rec, recorder_rec, monitor_rec;
+  self_rec.name = "replay";
+  recorder_rec.name = "record";
+  recorder_rec.conbe = true;
+  recorder_rec.records = conbe::rt::TopicFilter({"features/*", "/diagnostics"});
+  monitor_rec.name = "monitor";
+  monitor_rec.conbe = true;
+  const std::string self = conbe::rt::detail::guid_prefix(guid(9, 0));
+  const std::string features = "conbe_msgs::msg::dds_::Features_";
+  graph.add_local(guid(9, 1), true, "rt/conbe/features/hand", features, Qos::Pipeline, self_rec);
+  graph.add_local(guid(9, 2), true, "rt/conbe/features/head", features, Qos::Pipeline, self_rec);
+  graph.add_local(guid(9, 3), true, "rt/conbe/dopamine", "conbe_msgs::msg::dds_::Dopamine_", Qos::Pipeline, self_rec);
+  // Neither a ROS topic nor a type the recorder has a schema for: it records neither.
+  graph.add_local(guid(9, 4), true, "ros_discovery_info", "rmw_dds_common::msg::dds_::ParticipantEntitiesInfo_", Qos::State, self_rec);
+  graph.add_local(guid(9, 5), true, "rt/conbe/features/other", "NoSchema_", Qos::Pipeline, self_rec);
+  graph.add_local(guid(9, 6), false, "rt/conbe/features/input", features, Qos::Pipeline, self_rec);
+  graph.participant_discovered(guid(4, 0), recorder_rec, t0);
+  graph.participant_discovered(guid(5, 0), monitor_rec, t0);
+
+  auto peers = graph.pairing_peers(self, false);
+  ASSERT_EQ(peers.size(), 2u);
+  EXPECT_EQ(peers[0].unrecorded, "rt/conbe/features/hand");  // no endpoint of it yet: nothing subscribed
+  EXPECT_EQ(peers[1].unrecorded, "");                        // not a recorder
+  // Its reader of features/hand matched; one of features/head discovered but not matched yet.
+  graph.endpoint_discovered(false, false, guid(4, 1), "rt/conbe/features/hand", features, true, false);
+  graph.endpoint_matched(guid(9, 1), guid(4, 1), true);
+  graph.endpoint_discovered(false, false, guid(4, 2), "rt/conbe/features/head", features, true, false);
+  EXPECT_EQ(graph.pairing_peers(self, false)[0].unrecorded, "rt/conbe/features/head");
+  // Another participant's reader matched does not count for the recorder's.
+  graph.endpoint_matched(guid(9, 2), guid(5, 1), true);
+  EXPECT_EQ(graph.pairing_peers(self, false)[0].unrecorded, "rt/conbe/features/head");
+  graph.endpoint_matched(guid(9, 2), guid(4, 2), true);
+  EXPECT_EQ(graph.pairing_peers(self, false)[0].unrecorded, "");  // dopamine is not one it records
+  // A recorder of every topic ("*") also waits for dopamine.
+  recorder_rec.records = conbe::rt::TopicFilter::from_announced("*");
+  graph.participant_discovered(guid(4, 0), recorder_rec, t0);
+  EXPECT_EQ(graph.pairing_peers(self, false)[0].unrecorded, "rt/conbe/dopamine");
+}
+
 // A secured participant never pairs with this unsecured one: its identity token says so.
 TEST(DiscoveryGraphPairing, AnEndpointPairThatShouldMatchAndHasNotIsUnmatchedUntilItMatches) {
   DiscoveryGraph graph;

@@ -27,6 +27,7 @@
 #include "conbe/runtime/parameters.hpp"
 #include "conbe/runtime/qos.hpp"
 #include "conbe/runtime/raw_message.hpp"
+#include "conbe/runtime/topic_filter.hpp"
 #include "conbe/runtime/type_support.hpp"
 
 #include <chrono>
@@ -149,6 +150,12 @@ struct NodeOptions {
   /// reports in its heartbeat (subscribes /diagnostics; components/runtime/src/pairing_gate.hpp).
   /// Replay, so that no frame is played into a pair that is not there, wherever it is.
   bool gates_pairing = false;
+  /// A recorder: what it records (its topic filter, from its parameters and command line, which are
+  /// parsed by then). It subscribes to a topic only once discovery shows it a writer of it, so it
+  /// announces the filter with its participant (conbe.records), and a component's wait_until_paired
+  /// also waits until each of its writers on such a topic has matched the recorder's reader: a
+  /// recorder started first records from the first frame.
+  std::function<TopicFilter(const Parameters&)> records;
   /// A shared-memory receive port and reader histories deep enough for a reader outside lockstep's
   /// flow control that must not lose a sample while it is descheduled (conbe-record; sizes in
   /// dds_entities.cpp). With Fast DDS's port (512 messages) and the QoS's depths (32), a recorder
@@ -198,8 +205,8 @@ class Node {
   void at(std::chrono::steady_clock::time_point when, std::function<void()> callback);
 
   /// Run on the spin thread after discovery's graph changed (an endpoint or participant came,
-  /// went or matched): a recorder subscribes to a new topic there, before this component's next
-  /// heartbeat says whom it has paired with (a gating replay would otherwise play into the gap).
+  /// went or matched): a recorder subscribes to a new topic there (a component about to publish
+  /// waits for that reader: NodeOptions::records).
   void on_graph_change(std::function<void()> callback);
 
   /// Diagnostics: health level, a readable status, and key/values; published at 1 Hz on
@@ -227,6 +234,8 @@ class Node {
   /// whether they all paired. Meanwhile the pairing watch runs here too (a pair that never pairs
   /// gets this component or its peer restarted: components/runtime/src/pairing_watch.hpp). Replay
   /// uses it before its first frame, so that no frame is played into a pair that is not there.
+  /// And until every recorder discovery shows (NodeOptions::records, on any host) has matched each
+  /// of this component's writers on the topics it records.
   /// With NodeOptions::gates_pairing, until every pair of components on this host has paired too;
   /// the timeout is then at least long enough for the watch to heal a stalled pair (twice its
   /// timeout and a restart).
