@@ -20,6 +20,13 @@ std::string guid_prefix(const eprosima::fastrtps::rtps::GUID_t& guid) {
 
 namespace {
 bool starts_with(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
+
+/// Whether DDS would match them (same topic and type): a reliable reader only a reliable writer, a
+/// transient-local reader only a transient-local writer.
+bool would_match(const conbe::rt::EndpointInfo& writer, const conbe::rt::EndpointInfo& reader) {
+  return writer.topic == reader.topic && writer.type_name == reader.type_name && (!reader.reliable || writer.reliable) &&
+         (!reader.transient_local || writer.transient_local);
+}
 }  // namespace
 
 void DiscoveryGraph::participant_discovered(const GUID& guid, const ParticipantRecord& record,
@@ -177,7 +184,16 @@ void DiscoveryGraph::unrecorded_writer(const std::string& self_prefix, const std
     // The peer's endpoints' GUIDs all start with its prefix: the first pair of this writer at or after
     // it is one of them if any is.
     const auto m = matched_.lower_bound({local_id, peer_prefix});
-    if (m == matched_.end() || m->first != local_id || !starts_with(m->second, peer_prefix)) {
+    if (m != matched_.end() && m->first == local_id && starts_with(m->second, peer_prefix)) continue;
+    // Not subscribed yet, or subscribed and not matched yet. A reader of the topic that can never
+    // match this writer (it asked for more than the writer offers) is the recorder's choice: no wait.
+    bool has_reader = false, can_match = false;
+    for (auto r = endpoints_.lower_bound(peer_prefix); r != endpoints_.end() && starts_with(r->first, peer_prefix); ++r) {
+      if (r->second.is_publisher || r->second.topic != local.topic) continue;
+      has_reader = true;
+      can_match = can_match || would_match(local, r->second);
+    }
+    if (!has_reader || can_match) {
       peer.unrecorded = local.topic;
       return;
     }
@@ -193,13 +209,8 @@ void DiscoveryGraph::unmatched_endpoints(const std::string& self_prefix, const s
     const auto& [local_id, local] = *l;
     for (auto r = endpoints_.lower_bound(peer_prefix); r != endpoints_.end() && starts_with(r->first, peer_prefix); ++r) {
       const auto& [remote_id, remote] = *r;
-      if (remote.is_publisher == local.is_publisher || remote.topic != local.topic || remote.type_name != local.type_name)
-        continue;
-      // What DDS matches: a reliable reader only a reliable writer, a transient-local reader only a
-      // transient-local writer.
-      const EndpointInfo& writer = local.is_publisher ? local : remote;
-      const EndpointInfo& reader = local.is_publisher ? remote : local;
-      if ((reader.reliable && !writer.reliable) || (reader.transient_local && !writer.transient_local)) continue;
+      if (remote.is_publisher == local.is_publisher) continue;
+      if (!would_match(local.is_publisher ? local : remote, local.is_publisher ? remote : local)) continue;
       if (matched_.count({local_id, remote_id})) continue;
       const auto local_seen = endpoint_seen_.find(local_id);
       const auto remote_seen = endpoint_seen_.find(remote_id);

@@ -273,6 +273,10 @@ TEST(DiscoveryGraphPairing, ARecorderWaitsForItsReaderOfEachOfOurWritersOnATopic
   recorder_rec.records = conbe::rt::TopicFilter::from_announced("*");
   graph.participant_discovered(guid(4, 0), recorder_rec, t0);
   EXPECT_EQ(graph.pairing_peers(self, false)[0].unrecorded, "rt/conbe/dopamine");
+  // Its reader of dopamine asks for more than our writer offers (transient local): it will never
+  // match, and is no reason to wait.
+  graph.endpoint_discovered(false, false, guid(4, 3), "rt/conbe/dopamine", "conbe_msgs::msg::dds_::Dopamine_", true, true);
+  EXPECT_EQ(graph.pairing_peers(self, false)[0].unrecorded, "");
 }
 
 // A secured participant never pairs with this unsecured one: its identity token says so.
