@@ -198,12 +198,13 @@ TEST(RecordReplay, PlayingTheRecordingBackGivesItsMessagesAgain) {
   fs::remove(replayed);
   conbe::testing::Process recorder({conbe::testing::bin("conbe-record"), "-o", replayed});
   ASSERT_TRUE(recorder.wait_for_output("recording to", 60s)) << recorder.output();
-  // settle_s: the recorder finds the player's ~20 writers by polling discovery and must have matched
-  // them all before the first message (1 s, the default, lost the first ~20 messages of each topic
-  // at load average 6 on 2 cores, once the sim robot also published camera images and maps).
+  // The recorder subscribes to the player's ~20 topics only once discovery shows it their writers:
+  // the player holds its first message until the recorder's readers of them all matched (the
+  // recorder announces what it records; settle_s alone, 1 s, lost the first ~20 messages of each
+  // topic at load average 6 on 2 cores before it did).
   // At 1x: faster, a recorder descheduled on a loaded machine falls 32 samples behind a burst and
   // loses some (Pipeline QoS, as live); x4 lost 87 of 600 features/head under a load average of 18.
-  conbe::testing::Process play({conbe::testing::bin("conbe-replay"), "--all", full, "settle_s:=4"});
+  conbe::testing::Process play({conbe::testing::bin("conbe-replay"), "--all", full});
   ASSERT_EQ(play.wait(300s), 0) << play.output();
   EXPECT_NE(play.output().find("recorded messages published"), std::string::npos) << play.output();
   std::this_thread::sleep_for(1s);  // the last samples on the wire reach the recorder
