@@ -75,6 +75,16 @@ std::vector<uint64_t> seqs(const std::vector<Features>& v) {
   return out;
 }
 
+/// Waits until `t` collected every recorded frame of both cameras, and checks they came in order.
+void expect_every_frame_in_order(conbe::testing::TestNode& t, const std::vector<Features>& head, const std::vector<Features>& hand) {
+  ASSERT_TRUE(t.wait(5s, [&] { return hand.size() == kFrames && head.size() == kFrames; })) << hand.size() << " " << head.size();
+  std::lock_guard lock(t.mutex());
+  std::vector<uint64_t> all(kFrames);
+  std::iota(all.begin(), all.end(), 0);
+  EXPECT_EQ(seqs(hand), all);
+  EXPECT_EQ(seqs(head), all);
+}
+
 }  // namespace
 
 TEST_F(RecordingReplay, AllPlaysEveryMessageInOrderAsRecorded) {
@@ -89,12 +99,9 @@ TEST_F(RecordingReplay, AllPlaysEveryMessageInOrderAsRecorded) {
   ASSERT_EQ(replay.wait(60s), 0) << replay.output();
   EXPECT_NE(replay.output().find("done: 24 recorded messages published"), std::string::npos) << replay.output();
   EXPECT_NE(replay.output().find("waiting for the pipeline (2 topics)"), std::string::npos) << replay.output();
-  ASSERT_TRUE(t.wait(5s, [&] { return hand.size() == kFrames && head.size() == kFrames; })) << hand.size() << " " << head.size();
+  expect_every_frame_in_order(t, head, hand);
   std::lock_guard lock(t.mutex());
-  std::vector<uint64_t> all(kFrames);
-  std::iota(all.begin(), all.end(), 0);
-  EXPECT_EQ(seqs(hand), all);
-  EXPECT_EQ(seqs(head), all);
+  ASSERT_GT(hand.size(), 3u);
   EXPECT_EQ(hand[3].frame().source_publish_time_ns(), 42) << "the recorded bytes, not a new publish time";
 }
 
@@ -117,12 +124,7 @@ TEST_F(RecordingReplay, HoldsItsFirstFrameUntilARecorderOfItsTopicsHasSubscribed
   recorder.start();
   ASSERT_EQ(replay.wait(60s), 0) << replay.output();
   EXPECT_NE(replay.output().find("done: 24 recorded messages published"), std::string::npos) << replay.output();
-  ASSERT_TRUE(recorder.wait(5s, [&] { return hand.size() == kFrames && head.size() == kFrames; })) << hand.size() << " " << head.size();
-  std::lock_guard lock(recorder.mutex());
-  std::vector<uint64_t> all(kFrames);
-  std::iota(all.begin(), all.end(), 0);
-  EXPECT_EQ(seqs(hand), all);
-  EXPECT_EQ(seqs(head), all);
+  expect_every_frame_in_order(recorder, head, hand);
 }
 
 // A component that discovery shows but that never paired with replay would miss every frame
