@@ -107,7 +107,8 @@ void print_nodes(const std::vector<EndpointInfo>& endpoints, const std::string& 
 }
 
 /// Every other participant and whether it authenticated (issue 17): with security, only those
-/// that did are heard at all; without it, what each one's identity token claims, unchecked.
+/// that did are heard at all; without it, what each one's identity token claims, unchecked. And
+/// what each recorder records.
 void print_participants(const std::vector<conbe::rt::ParticipantInfo>& participants) {
   using Auth = conbe::rt::ParticipantInfo::Authentication;
   std::cout << "participants:\n";
@@ -120,6 +121,8 @@ void print_participants(const std::vector<conbe::rt::ParticipantInfo>& participa
       case Auth::Refused: std::cout << "REFUSED by authentication (" << claim << ")"; break;
       case Auth::NotChecked: std::cout << "unchecked: this monitor runs without security (" << claim << ")"; break;
     }
+    // A recorder: a replay holds its first frame until the recorder's readers of its topics matched.
+    if (!p.records.empty()) std::cout << "; records " << p.records;
     std::cout << "\n";
   }
   std::cout.flush();

@@ -12,3 +12,4 @@ conbe_add_gtest(runtime_integration_tests
   LIBS conbe_runtime conbe_test_support
   LABELS integration)
 add_dependencies(runtime_integration_tests conbe-test-talker conbe-test-listener conbe-test-mute-participant conbe-monitor)
+conbe_test_needs(runtime_integration_tests conbe-record)  # NodeProcess.TheMonitorShowsWhatARecorderRecords

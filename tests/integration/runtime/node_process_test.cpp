@@ -240,3 +240,17 @@ TEST(NodeProcess, DeepReceiveBuffersKeepWhatCameWhileTheSpinThreadWasBusy) {
   EXPECT_EQ(deep.lost + deep.skipped, 0u);
   EXPECT_EQ(deep.received, deep.steps.size());
 }
+
+// A recorder announces what it records (NodeOptions::records), and conbe-monitor list shows it: the
+// reason a replay holds its first frame until that recorder's readers matched.
+TEST(NodeProcess, TheMonitorShowsWhatARecorderRecords) {
+  conbe::testing::TempDir dir;
+  Process recorder({bin("conbe-record"), "-o", dir.file("run.mcap"), "--topics", "features/*", "/diagnostics"});
+  ASSERT_TRUE(recorder.wait_for_output("recording to", 30s)) << recorder.output();
+  Process list({bin("conbe-monitor"), "list", "--wait", "3"});
+  ASSERT_EQ(list.wait(60s), 0) << list.output();
+  EXPECT_NE(list.output().find("pid " + std::to_string(recorder.pid()) + "  unchecked: this monitor runs without security (no certificate); records /conbe/features/*, /diagnostics\n"),
+            std::string::npos)
+      << list.output();
+  EXPECT_EQ(recorder.stop(), 0) << recorder.output();
+}

@@ -259,6 +259,11 @@ TEST(DiscoveryGraphPairing, ARecorderWaitsForItsReaderOfEachOfOurWritersOnATopic
   ASSERT_EQ(peers.size(), 2u);
   EXPECT_EQ(peers[0].unrecorded, "rt/conbe/features/hand");  // no endpoint of it yet: nothing subscribed
   EXPECT_EQ(peers[1].unrecorded, "");                        // not a recorder
+  // What conbe-monitor list shows of them.
+  const auto shown = graph.participants(self, false);
+  ASSERT_EQ(shown.size(), 2u);
+  EXPECT_EQ(shown[0].records, "/conbe/features/*, /diagnostics");
+  EXPECT_EQ(shown[1].records, "");
   // Its reader of features/hand matched; one of features/head discovered but not matched yet.
   graph.endpoint_discovered(false, false, guid(4, 1), "rt/conbe/features/hand", features, true, false);
   graph.endpoint_matched(guid(9, 1), guid(4, 1), true);
@@ -273,6 +278,7 @@ TEST(DiscoveryGraphPairing, ARecorderWaitsForItsReaderOfEachOfOurWritersOnATopic
   recorder_rec.records = conbe::rt::TopicFilter::from_announced("*");
   graph.participant_discovered(guid(4, 0), recorder_rec, t0);
   EXPECT_EQ(graph.pairing_peers(self, false)[0].unrecorded, "rt/conbe/dopamine");
+  EXPECT_EQ(graph.participants(self, false)[0].records, "*");
   // Its reader of dopamine asks for more than our writer offers (transient local): it will never
   // match, and is no reason to wait.
   graph.endpoint_discovered(false, false, guid(4, 3), "rt/conbe/dopamine", "conbe_msgs::msg::dds_::Dopamine_", true, true);

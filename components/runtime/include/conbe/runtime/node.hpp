@@ -128,6 +128,9 @@ struct ParticipantInfo {
   std::string guid_prefix;
   std::string identity;  // the certificate subject its identity token announces ("CN=motion"); "" unsecured
   Authentication authentication = Authentication::NotChecked;
+  /// What a recorder announces it records (NodeOptions::records): its topic patterns,
+  /// "/conbe/features/*, /diagnostics", or "*" for every topic; "" for a participant that is no recorder.
+  std::string records = {};
 };
 
 /// Who wrote a sample (subscribe_with_origin): its DataWriter and that writer's participant, as
