@@ -48,10 +48,9 @@ constexpr std::chrono::milliseconds kDiagnosticsHeartbeatPeriod{100};
 // default of 0 the timer fires and stops each time, so every sample woke the writer's event thread
 // once per reader, in the middle of the publish (docs/performance.md, "NACK suppression"). While it
 // runs, a NACK of a sample sent that recently is ignored, and its repair waits for the next
-// heartbeat. 100 ms keeps the timer running across three samples of a 30 Hz topic and delays few
-// repairs: a reader that matched a writer late NACKs the samples it missed, and a whole heartbeat
-// period (250 ms, first tried) pushed such a repair close to the end of a 32-deep history at 30 Hz
-// (1.07 s): one recording run here lost a late-matched recorder's first 11 frames.
+// heartbeat. 100 ms keeps the timer running across three samples of a 30 Hz topic, and a repair
+// waits at most that long instead of a whole heartbeat period (250 ms, first tried): alternated runs
+// of both cost the same to about a point of a core (docs/performance.md, "NACK suppression").
 constexpr std::chrono::milliseconds kNackSuppression{100};
 
 rtps::Locator_t udp_locator(const std::string& address, uint32_t port) {

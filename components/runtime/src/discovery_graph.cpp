@@ -135,10 +135,7 @@ std::vector<ParticipantInfo> DiscoveryGraph::participants(const std::string& sel
     ParticipantInfo info{p.name, p.host, p.pid, prefix, p.identity, secured ? Auth::Pending : Auth::NotChecked};
     if (const auto a = authenticated_.find(prefix); a != authenticated_.end())
       info.authentication = a->second ? Auth::Authenticated : Auth::Refused;
-    if (p.records) {
-      for (const auto& pattern : p.records->patterns()) info.records += (info.records.empty() ? "" : ", ") + pattern;
-      if (info.records.empty()) info.records = "*";
-    }
+    if (p.records) info.records = p.records->joined(", ");
     out.push_back(info);
   }
   return out;

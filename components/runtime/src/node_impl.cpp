@@ -457,6 +457,13 @@ bool NodeImpl::wait_until_paired(std::chrono::milliseconds timeout) {
   // came up discovery shows them all.
   auto all_announced = created_at_ + kAnnouncementPeriod + kAnnouncementDelivery;
   auto next_check = std::chrono::steady_clock::now() + std::chrono::seconds(1);
+  // What holds the first sample, said once it lasts longer than a healthy start-up, then every 5 s.
+  constexpr std::chrono::seconds kHealthyStartUp{3}, kWaitReportPeriod{5};
+  const auto say_waiting = [&](std::chrono::steady_clock::time_point now, const std::string& what) {
+    if (now < all_announced + kHealthyStartUp || now < gate_reported_at_ + kWaitReportPeriod) return;
+    log_.warn(what);
+    gate_reported_at_ = now;
+  };
   while (!executor_.stopped()) {
     bool all = true;
     std::set<long> launch_peers_seen;
@@ -472,20 +479,13 @@ bool NodeImpl::wait_until_paired(std::chrono::milliseconds timeout) {
     }
     all = all && !unrecorded;
     const auto now = std::chrono::steady_clock::now();
-    if (unrecorded && now >= all_announced + std::chrono::seconds(3) && now >= gate_reported_at_ + std::chrono::seconds(5)) {
-      log_.warn("waiting before the first sample: ", *unrecorded);
-      gate_reported_at_ = now;
-    }
+    if (unrecorded) say_waiting(now, "waiting before the first sample: " + *unrecorded);
     // Every component the launcher started before this one is known: none is left to announce itself.
     if (!launch_peers_.empty() && launch_peers_seen == launch_peers_) all_announced = std::min(all_announced, now);
     if (all && now >= all_announced && gate_source_) {
       const auto waits_for = unpaired_pair();
       all = !waits_for;
-      // Said once it lasts longer than a healthy start-up, then every 5 s: which pair holds the frames.
-      if (waits_for && now >= all_announced + std::chrono::seconds(3) && now >= gate_reported_at_ + std::chrono::seconds(5)) {
-        log_.warn("waiting before the first frame: ", *waits_for);
-        gate_reported_at_ = now;
-      }
+      if (waits_for) say_waiting(now, "waiting before the first frame: " + *waits_for);  // which pair holds the frames
     }
     if (all && now >= all_announced) return true;
     if (now >= deadline) return false;

@@ -19,10 +19,10 @@ bool TopicFilter::matches(const std::string& ros_topic) const {
   return false;
 }
 
-std::string TopicFilter::announced() const {
+std::string TopicFilter::joined(const std::string& separator) const {
   if (patterns_.empty()) return "*";
   std::string out;
-  for (const auto& p : patterns_) out += (out.empty() ? "" : "\n") + p;
+  for (const auto& p : patterns_) out += (out.empty() ? "" : separator) + p;
   return out;
 }
 

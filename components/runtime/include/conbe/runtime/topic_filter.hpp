@@ -17,9 +17,11 @@ class TopicFilter {
   /// The patterns, absolute ("features/*" is "/conbe/features/*"); none: every topic.
   [[nodiscard]] const std::vector<std::string>& patterns() const { return patterns_; }
 
+  /// The patterns joined by `separator` ("/conbe/features/*, /diagnostics"), "*" for every topic.
+  [[nodiscard]] std::string joined(const std::string& separator) const;
   /// The filter as one text (the conbe.records participant property), and back: the patterns one a
   /// line, "*" for every topic.
-  [[nodiscard]] std::string announced() const;
+  [[nodiscard]] std::string announced() const { return joined("\n"); }
   [[nodiscard]] static TopicFilter from_announced(const std::string& text);
 
  private:
