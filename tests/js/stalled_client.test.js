@@ -32,8 +32,13 @@ async function main() {
   const code = await robot.launch.exited;
   assert.equal(code, 0, `conbe-launch exited ${code} (log: ${robot.launch.log})`);
   const theirs = new Set((await monitor.lines()).map((m) => m.frame.seq));
-  const missing = [...theirs].filter((s) => !seqs.has(s));
-  console.log(`reading client: ${seqs.size} emotion frames; conbe-monitor: ${theirs.size}; the stalled client read ${stalledMessages} messages before it stopped`);
+  // From the reading client's first frame on: its bridge subscribes to emotion only once the client
+  // asks, after the robot started, and on a loaded machine replay's first frames can come before
+  // that reader matched (frames 0 and 1 once, in a full run). The stall began later than any of them.
+  assert.ok(seqs.size > 0, "the reading client got no emotion frame");
+  const first = Math.min(...seqs);
+  const missing = [...theirs].filter((s) => s >= first && !seqs.has(s));
+  console.log(`reading client: ${seqs.size} emotion frames from seq ${first}; conbe-monitor: ${theirs.size}; the stalled client read ${stalledMessages} messages before it stopped`);
   assert.equal(theirs.size, 600, "the robot's emotion frames (condition 1 has 600)");
   assert.deepEqual(missing, [], "the reading client lost frames while the other one stalled");
 
