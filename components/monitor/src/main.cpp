@@ -117,7 +117,11 @@ void print_participants(const std::vector<conbe::rt::ParticipantInfo>& participa
     std::cout << "    " << (p.name.empty() ? "?" : p.name) << " @ " << (p.host.empty() ? "?" : p.host) << " pid " << p.pid << "  ";
     switch (p.authentication) {
       case Auth::Authenticated: std::cout << "authenticated as " << p.identity; break;
-      case Auth::Pending: std::cout << "NOT authenticated (" << claim << ")"; break;
+      case Auth::Pending:
+        std::cout << "NOT authenticated (" << claim << ")";
+        // Fast DDS 2.9.1 ignores the new handshake while the peer kept the old session (ParticipantInfo::came_back).
+        if (p.came_back) std::cout << "; it went silent for its lease and came back: a new monitor authenticates it afresh";
+        break;
       case Auth::Refused: std::cout << "REFUSED by authentication (" << claim << ")"; break;
       case Auth::NotChecked: std::cout << "unchecked: this monitor runs without security (" << claim << ")"; break;
     }

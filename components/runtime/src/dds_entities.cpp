@@ -33,6 +33,9 @@ constexpr int kPeerParticipants = 24;
 // run lost nothing with them (4 runs); 0.5 s, nothing in 3 runs of 4.
 constexpr uint32_t kDeepPortQueueMessages = 8192;
 constexpr int32_t kDeepReaderDepth = 2048;
+// The participant lease: how long a peer may stay silent before it is dropped (participant_qos).
+constexpr int32_t kLease_s = 4;
+constexpr int32_t kSecuredLease_s = 20;
 // Reliable writers. Fast DDS piggybacks a heartbeat on every sample once a keep-last history is full
 // (every sample here, after the first few), and every reliable reader answers each heartbeat with an
 // ACKNACK, a wake-up on both sides: on the sim robot that was 830 heartbeats and 680 ACKNACKs a
@@ -79,8 +82,11 @@ dds::DomainParticipantQos participant_qos(const std::string& name, const DdsConf
     for (const auto& [key, value] : security->participant_properties()) qos.properties().properties().emplace_back(key, value);
 
   auto& builtin = qos.wire_protocol().builtin;
-  // A crashed peer is noticed after the lease: 4 s instead of Fast DDS's 20 s.
-  builtin.discovery_config.leaseDuration = eprosima::fastrtps::Duration_t(4, 0);
+  // A crashed peer is noticed after the lease: 4 s instead of Fast DDS's 20 s. With DDS Security it
+  // stays at Fast DDS's: once a participant drops a peer that went silent that long (a process stopped, a busy
+  // machine) while the peer kept it, Fast DDS 2.9.1 never authenticates the two again (the peer ignores
+  // the new handshake; docs/security.md), so a false drop costs the pair for good, a slow one 20 s.
+  builtin.discovery_config.leaseDuration = eprosima::fastrtps::Duration_t(security ? kSecuredLease_s : kLease_s, 0);
   builtin.discovery_config.leaseDuration_announcementperiod = eprosima::fastrtps::Duration_t(1, 0);
 
   qos.transport().use_builtin_transports = false;

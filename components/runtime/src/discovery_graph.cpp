@@ -29,18 +29,25 @@ bool would_match(const conbe::rt::EndpointInfo& writer, const conbe::rt::Endpoin
 }
 }  // namespace
 
-void DiscoveryGraph::participant_discovered(const GUID& guid, const ParticipantRecord& record,
+bool DiscoveryGraph::participant_discovered(const GUID& guid, const ParticipantRecord& record,
                                             std::chrono::steady_clock::time_point seen) {
   const std::string prefix = guid_prefix(guid);
   std::lock_guard lock(mutex_);
+  const bool returned = participants_.count(prefix) == 0 && dropped_.count(prefix) > 0;
+  if (returned) came_back_.insert(prefix);
   participants_[prefix] = record;
   first_seen_.emplace(prefix, seen);
   changed();
+  return returned;
 }
 
-void DiscoveryGraph::participant_removed(const GUID& guid) {
+std::optional<ParticipantRecord> DiscoveryGraph::participant_removed(const GUID& guid, bool dropped) {
   const std::string prefix = guid_prefix(guid);
   std::lock_guard lock(mutex_);
+  std::optional<ParticipantRecord> gone;
+  if (const auto p = participants_.find(prefix); p != participants_.end()) gone = p->second;
+  if (dropped) dropped_.insert(prefix);
+  came_back_.erase(prefix);
   participants_.erase(prefix);
   authenticated_.erase(prefix);
   first_seen_.erase(prefix);
@@ -51,6 +58,7 @@ void DiscoveryGraph::participant_removed(const GUID& guid) {
   for (auto it = matched_.begin(); it != matched_.end();) it = starts_with(it->second, prefix) ? matched_.erase(it) : std::next(it);
   forget_nodes(prefix);
   changed();
+  return gone;
 }
 
 void DiscoveryGraph::participant_authenticated(const GUID& guid, bool authorized) {
@@ -136,6 +144,7 @@ std::vector<ParticipantInfo> DiscoveryGraph::participants(const std::string& sel
     if (const auto a = authenticated_.find(prefix); a != authenticated_.end())
       info.authentication = a->second ? Auth::Authenticated : Auth::Refused;
     if (p.records) info.records = p.records->joined(", ");
+    info.came_back = came_back_.count(prefix) > 0;
     out.push_back(info);
   }
   return out;

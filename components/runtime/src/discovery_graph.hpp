@@ -48,11 +48,14 @@ class DiscoveryGraph {
  public:
   using GUID = eprosima::fastrtps::rtps::GUID_t;
 
-  /// A participant appeared or changed its announcement (`seen`: now; the first one is kept).
-  void participant_discovered(const GUID& guid, const ParticipantRecord& record,
+  /// A participant appeared or changed its announcement (`seen`: now; the first one is kept). True
+  /// when it is the first announcement of a participant dropped before (participant_removed).
+  bool participant_discovered(const GUID& guid, const ParticipantRecord& record,
                               std::chrono::steady_clock::time_point seen = std::chrono::steady_clock::now());
-  /// A participant left or was dropped: it and all its endpoints and node names are forgotten.
-  void participant_removed(const GUID& guid);
+  /// A participant left, or was `dropped`: nothing was heard from it for its lease. It and all its
+  /// endpoints and node names are forgotten; a dropped one is remembered as such, since it may come
+  /// back (ParticipantInfo::came_back). Returns what it had announced, if it was known.
+  std::optional<ParticipantRecord> participant_removed(const GUID& guid, bool dropped = false);
   /// The outcome of the DDS Security handshake with a participant.
   void participant_authenticated(const GUID& guid, bool authorized);
   /// A remote endpoint appeared (`removed` false) or went.
@@ -116,6 +119,8 @@ class DiscoveryGraph {
   std::map<std::string, ParticipantRecord> participants_;  // by GUID prefix
   std::map<std::string, bool> authenticated_;              // by GUID prefix: the handshake's outcome
   std::map<std::string, std::chrono::steady_clock::time_point> first_seen_;  // by GUID prefix
+  std::set<std::string> dropped_;    // GUID prefixes of participants dropped by their lease
+  std::set<std::string> came_back_;  // of those, the ones that announced themselves again
   std::set<std::string> paired_;  // GUID prefixes of which an endpoint was discovered
   std::map<std::string, EndpointInfo> endpoints_;          // by GUID
   std::map<std::string, std::chrono::steady_clock::time_point> endpoint_seen_;  // by GUID: first discovered

@@ -18,13 +18,27 @@ std::string subject_name(std::string oneline) {
   return oneline;
 }
 
-DiscoveryListener::DiscoveryListener(DiscoveryGraph& graph) : graph_(graph) { handed_to_dds(this); }
+DiscoveryListener::DiscoveryListener(DiscoveryGraph& graph, const Logger& log) : graph_(graph), log_(log) {
+  handed_to_dds(this);
+}
+
+namespace {
+std::string who(const ParticipantRecord& p) {
+  return (p.name.empty() ? "a participant" : p.name) + " (pid " + std::to_string(p.pid) + " on " +
+         (p.host.empty() ? "?" : p.host) + ")";
+}
+}  // namespace
 
 void DiscoveryListener::on_participant_discovery(dds::DomainParticipant*, rtps::ParticipantDiscoveryInfo&& info) {
   called_by_dds(this);
   using Status = rtps::ParticipantDiscoveryInfo;
   if (info.status == Status::REMOVED_PARTICIPANT || info.status == Status::DROPPED_PARTICIPANT) {
-    graph_.participant_removed(info.info.m_guid);
+    // Removed: it said goodbye. Dropped: it said nothing for its whole lease (crashed, stopped,
+    // starved, or cut off), which a user should hear of.
+    const bool dropped = info.status == Status::DROPPED_PARTICIPANT;
+    const auto gone = graph_.participant_removed(info.info.m_guid, dropped);
+    if (dropped && gone)
+      log_.warn("lost ", who(*gone), ": nothing heard from it for its lease of ", info.info.m_leaseDuration.seconds, " s");
     return;
   }
   ParticipantRecord rec;
@@ -44,7 +58,9 @@ void DiscoveryListener::on_participant_discovery(dds::DomainParticipant*, rtps::
   // authenticate with. Only a claim until onParticipantAuthentication says AUTHORIZED.
   for (const auto& prop : info.info.identity_token_.properties())
     if (prop.name() == "dds.cert.sn") rec.identity = subject_name(prop.value());
-  graph_.participant_discovered(info.info.m_guid, rec);
+  if (graph_.participant_discovered(info.info.m_guid, rec) && secured_)
+    log_.warn(who(rec), " is back after its lease ran out. If it kept this participant meanwhile, the two "
+              "will not authenticate again until one of them restarts (Fast DDS 2.9.1 ignores the new handshake)");
 }
 
 void DiscoveryListener::onParticipantAuthentication(dds::DomainParticipant*, rtps::ParticipantAuthenticationInfo&& info) {

@@ -3,6 +3,7 @@
 // handshakes, remote readers and writers), on Fast DDS's threads, turned into DiscoveryGraph
 // records. Internal to the runtime.
 
+#include "conbe/runtime/log.hpp"
 #include "discovery_graph.hpp"
 
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
@@ -16,7 +17,10 @@ namespace conbe::rt::detail {
 
 class DiscoveryListener : public eprosima::fastdds::dds::DomainParticipantListener {
  public:
-  explicit DiscoveryListener(DiscoveryGraph& graph);
+  /// `log` says when a peer is dropped by its lease, and when a dropped one comes back.
+  DiscoveryListener(DiscoveryGraph& graph, const Logger& log);
+  /// DDS Security is on for this participant (set before the participant exists).
+  void set_secured(bool secured) { secured_ = secured; }
   void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant*,
                                 eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override;
   // The handshake's outcome (Fast DDS calls it for each remote participant it authenticated or
@@ -36,6 +40,8 @@ class DiscoveryListener : public eprosima::fastdds::dds::DomainParticipantListen
 
  private:
   DiscoveryGraph& graph_;
+  const Logger& log_;
+  bool secured_ = false;
 };
 
 }  // namespace conbe::rt::detail

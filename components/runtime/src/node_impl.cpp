@@ -49,6 +49,7 @@ NodeImpl::NodeImpl(std::string name, Parameters params, int argc, char** argv, c
   dds_config_ = DdsConfig::load(cli.dds_file);
   const auto security = SecurityConfig::from_environment(cli.enclave, log_);
   secured_ = security.has_value();
+  discovery_.set_secured(secured_);
   self_.name = name_;
   self_.host = hostname();
   self_.pid = static_cast<long>(getpid());

@@ -138,7 +138,7 @@ class NodeImpl {
   std::atomic<bool> spinning_{false};
   std::mutex callback_mutex_;  // callbacks run one at a time
   std::atomic<std::thread::id> callback_owner_{};
-  DiscoveryListener discovery_{graph_};
+  DiscoveryListener discovery_{graph_, log_};
   std::vector<std::shared_ptr<WriterImpl>> writers_;
   std::shared_ptr<WriterImpl> diagnostics_;  // the heartbeat's writer; null without a heartbeat
   std::vector<std::unique_ptr<ReaderEntry>> readers_;   // by executor source; null once unsubscribed

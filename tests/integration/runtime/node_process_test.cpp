@@ -254,3 +254,26 @@ TEST(NodeProcess, TheMonitorShowsWhatARecorderRecords) {
       << list.output();
   EXPECT_EQ(recorder.stop(), 0) << recorder.output();
 }
+
+// A peer silent longer than its lease (4 s; stopped here) is dropped, and a node says whom it lost
+// and why; once the peer speaks again discovery finds it again and its samples flow as before.
+TEST(NodeProcess, APeerSilentLongerThanItsLeaseIsReportedLostAndHeardAgain) {
+  Process talker({bin("conbe-test-talker")});
+  Process echo({bin("conbe-monitor"), "echo", "/conbe/emotion", "--json"});
+  const auto samples = [&echo] {
+    const std::string out = echo.output();
+    long n = 0;
+    for (size_t at = out.find("\n{"); at != std::string::npos; at = out.find("\n{", at + 1)) ++n;
+    return n;
+  };
+  ASSERT_TRUE(conbe::testing::wait_until([&] { return samples() > 0; }, 30s)) << echo.output() << talker.output();
+  talker.signal(SIGSTOP);
+  const bool lost = echo.wait_for_output("lost talker (pid " + std::to_string(talker.pid()) + " on ", 30s);
+  talker.signal(SIGCONT);
+  ASSERT_TRUE(lost) << echo.output();
+  EXPECT_NE(echo.output().find(": nothing heard from it for its lease of 4 s"), std::string::npos) << echo.output();
+  const long before = samples();
+  EXPECT_TRUE(conbe::testing::wait_until([&] { return samples() > before + 5; }, 30s)) << echo.output();
+  EXPECT_EQ(talker.stop(), 0) << talker.output();
+  EXPECT_EQ(echo.stop(), 0) << echo.output();
+}

@@ -14,11 +14,13 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <memory>
 #include <regex>
 #include <sstream>
+#include <thread>
 #include <vector>
 
 using namespace std::chrono_literals;
@@ -267,3 +269,21 @@ TEST_F(Security, AParticipantNotGrantedATopicReceivesNothingOfItEvenWithForgedPe
 }
 
 }  // namespace
+
+// A secured peer silent longer than the plain lease (4 s; the talker is stopped for 6 s) stays
+// authenticated: with DDS Security the lease is 20 s. With 4 s, a monitor that dropped the talker
+// while the talker kept the monitor listed it "NOT authenticated" for good in 3 of 4 runs: Fast DDS
+// 2.9.1 ignores a new handshake while the peer holds the old session (docs/security.md).
+TEST_F(Security, APeerSilentLongerThanThePlainLeaseStaysAuthenticated) {
+  Process secured_talker = talker("emotion", 0, secured(robot()));
+  ASSERT_TRUE(secured_talker.wait_for_output("secured: enclave 'emotion'", 30s)) << secured_talker.output();
+  Process list({bin("conbe-monitor"), "list", "--wait", "12"}, secured(robot()));
+  std::this_thread::sleep_for(4s);  // the monitor has had time to authenticate it
+  secured_talker.signal(SIGSTOP);
+  std::this_thread::sleep_for(6s);
+  secured_talker.signal(SIGCONT);
+  ASSERT_EQ(list.wait(60s), 0) << list.output();
+  EXPECT_THAT(list.output(), HasSubstr("pid " + std::to_string(secured_talker.pid()) + "  authenticated as CN=emotion\n"));
+  EXPECT_THAT(list.output(), Not(HasSubstr("lost talker")));
+  EXPECT_EQ(secured_talker.stop(), 0) << secured_talker.output();
+}

@@ -126,9 +126,10 @@ TEST_F(SecurityTwoHosts, TheMonitorOnAnotherHostListsAndEchoesEveryTopic) {
   };
   std::string listed = list_once();
   if (listed.find("NOT authenticated") != std::string::npos) {
-    // Fast DDS 2.9.1 now and then never finishes one participant's handshake (docs/security.md):
-    // the monitor waited 10 s more for it. A new monitor is a new participant, with new handshakes;
-    // a user would run it again too.
+    // A handshake that never finished (the monitor waited 10 s more for it): most likely a peer the
+    // monitor dropped after its lease and found again, which Fast DDS 2.9.1 does not authenticate
+    // again (docs/security.md; the lease is 20 s with security so that a busy machine does not cause
+    // it). A new monitor is a new participant, with new handshakes; a user would run it again too.
     std::cout << "a handshake did not finish; listing again:\n" << listed << std::endl;
     listed = list_once();
   }

@@ -149,6 +149,35 @@ TEST(DiscoveryGraph, WaitForNeedsAPublisherAndASubscriberOfEveryTopicAndHonoursS
   EXPECT_TRUE(graph.wait_for({"rt/a", "rt/b"}, 60s, [] { return false; }));
 }
 
+TEST(DiscoveryGraph, AParticipantDroppedByItsLeaseThatAnnouncesItselfAgainCameBack) {
+  using Auth = conbe::rt::ParticipantInfo::Authentication;
+  DiscoveryGraph graph;
+  EXPECT_FALSE(graph.participant_discovered(participant_guid(2), {"talker", "h", 7, "CN=emotion"}));
+  graph.participant_authenticated(participant_guid(2), true);
+  EXPECT_FALSE(graph.participant_discovered(participant_guid(2), {"talker", "h", 7, "CN=emotion"}));  // renewed
+  const auto gone = graph.participant_removed(participant_guid(2), true);
+  ASSERT_TRUE(gone.has_value());
+  EXPECT_EQ(gone->name, "talker");
+  EXPECT_EQ(gone->pid, 7);
+  EXPECT_TRUE(graph.participants("", true).empty());
+  // Its next announcement: back, and its old handshake's outcome no longer counts.
+  EXPECT_TRUE(graph.participant_discovered(participant_guid(2), {"talker", "h", 7, "CN=emotion"}));
+  EXPECT_FALSE(graph.participant_discovered(participant_guid(2), {"talker", "h", 7, "CN=emotion"}));
+  auto ps = graph.participants("", true);
+  ASSERT_EQ(ps.size(), 1u);
+  EXPECT_TRUE(ps[0].came_back);
+  EXPECT_EQ(ps[0].authentication, Auth::Pending);
+  graph.participant_authenticated(participant_guid(2), true);
+  EXPECT_EQ(graph.participants("", true).at(0).authentication, Auth::Authenticated);
+
+  // One that said goodbye and one never dropped do not count as back; nor does an unknown one.
+  EXPECT_FALSE(graph.participant_discovered(participant_guid(3), {"listener", "h", 8, ""}));
+  EXPECT_TRUE(graph.participant_removed(participant_guid(3)).has_value());
+  EXPECT_FALSE(graph.participant_discovered(participant_guid(3), {"listener", "h", 8, ""}));
+  EXPECT_FALSE(graph.participant_removed(participant_guid(4), true).has_value());
+  for (const auto& p : graph.participants("", false)) EXPECT_EQ(p.came_back, p.name == "talker") << p.name;
+}
+
 TEST(DiscoveryListener, TheIdentityTokensSubjectReadsAsADistinguishedName) {
   EXPECT_EQ(conbe::rt::detail::subject_name("/CN=motion/O=lab"), "CN=motion, O=lab");
   EXPECT_EQ(conbe::rt::detail::subject_name("CN=motion"), "CN=motion");

@@ -131,6 +131,10 @@ struct ParticipantInfo {
   /// What a recorder announces it records (NodeOptions::records): its topic patterns,
   /// "/conbe/features/*, /diagnostics", or "*" for every topic; "" for a participant that is no recorder.
   std::string records = {};
+  /// It went silent longer than its lease, was dropped, and announced itself again. With DDS Security,
+  /// Fast DDS 2.9.1 does not authenticate such a pair again while the peer still holds the old
+  /// session, so it may stay Pending until one of the two participants is created anew.
+  bool came_back = false;
 };
 
 /// Who wrote a sample (subscribe_with_origin): its DataWriter and that writer's participant, as
