@@ -165,7 +165,10 @@ std::vector<PairingPeer> DiscoveryGraph::pairing_peers(const std::string& self_p
     peer.restartable = p.restartable;
     peer.started_ns = p.started_ns;
     if (const auto seen = first_seen_.find(prefix); seen != first_seen_.end()) peer.discovered = seen->second;
-    if (const auto a = authenticated_.find(prefix); a != authenticated_.end()) peer.refused = !a->second;
+    if (const auto a = authenticated_.find(prefix); a != authenticated_.end()) {
+      peer.refused = !a->second;
+      peer.authenticated = a->second;
+    }
     if (!secured && !p.identity.empty()) peer.refused = true;
     peer.paired = paired_.count(prefix) > 0;
     unmatched_endpoints(self_prefix, prefix, peer);

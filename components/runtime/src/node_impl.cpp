@@ -560,8 +560,12 @@ void NodeImpl::check_pairing() {
          << " s ago and never matched (Fast DDS left this endpoint pair's matching stalled)";
   else
     what << "was discovered " << std::fixed << std::setprecision(1) << v.waited_s
-         << " s ago and discovery still shows none of its endpoints: the two never paired (Fast DDS left this pair's "
-            "handshake or endpoint discovery stalled)";
+         << " s ago and discovery still shows none of its endpoints: the two never paired ("
+         << (!secured_ ? "Fast DDS left this pair's endpoint discovery stalled"
+             : v.peer.authenticated
+                 ? "their DDS Security handshake succeeded; Fast DDS left the key exchange or the secure endpoint discovery after it stalled"
+                 : "their DDS Security handshake has not ended")
+         << ")";
   switch (v.action) {
     case Action::RestartSelf:
       log_.error(what.str(), "; exiting (code ", kUnpairedExitCode,

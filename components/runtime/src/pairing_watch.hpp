@@ -54,6 +54,8 @@ struct PairingPeer {
   std::string unmatched;  // that endpoint pair ("its writer on rt/conbe/behavior and our reader")
   bool refused = false;   // it will never pair with this side: the DDS Security handshake refused it,
                           // or it is secured and this side is not
+  bool authenticated = false;  // its DDS Security handshake with this side succeeded (what a stall
+                               // report says: the handshake, or what comes after it, stalled)
   /// A recorder (conbe.records): the DDS topic of this side's first writer on a topic it records
   /// that no reader of it has matched yet ("rt/conbe/features/hand"); "" when none is left. It
   /// subscribes only once discovery shows it the writer (Node::wait_until_paired waits for it).

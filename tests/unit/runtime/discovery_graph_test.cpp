@@ -245,9 +245,15 @@ TEST(DiscoveryGraphPairing, APeerKeepsItsFirstSightingAndIsPairedOnceAnEndpointO
   graph.endpoint_discovered(true, true, guid(3, 1), "rt/conbe/features/hand", "T", true, false);
   EXPECT_TRUE(graph.pairing_peers("", false)[1].paired);
 
-  // Refused by the handshake; and gone, then back: a new first sighting, not paired yet.
+  // Authenticated (what a stall report then says); refused by the handshake; and gone, then back: a
+  // new first sighting, not paired yet.
+  EXPECT_FALSE(graph.pairing_peers("", true)[0].authenticated);
+  graph.participant_authenticated(guid(2, 0), true);
+  EXPECT_TRUE(graph.pairing_peers("", true)[0].authenticated);
+  EXPECT_FALSE(graph.pairing_peers("", true)[0].refused);
   graph.participant_authenticated(guid(2, 0), false);
   EXPECT_TRUE(graph.pairing_peers("", true)[0].refused);
+  EXPECT_FALSE(graph.pairing_peers("", true)[0].authenticated);
   graph.participant_removed(guid(2, 0));
   graph.participant_removed(guid(3, 0));
   graph.participant_discovered(guid(2, 0), rec, t0 + 9s);
@@ -256,6 +262,7 @@ TEST(DiscoveryGraphPairing, APeerKeepsItsFirstSightingAndIsPairedOnceAnEndpointO
   ASSERT_EQ(again.size(), 2u);
   EXPECT_EQ(again[0].discovered, t0 + 9s);
   EXPECT_FALSE(again[0].refused);
+  EXPECT_FALSE(again[0].authenticated);
   EXPECT_FALSE(again[1].paired);
   // Itself is never its own peer.
   EXPECT_EQ(graph.pairing_peers(conbe::rt::detail::guid_prefix(guid(3, 0)), true).size(), 1u);
