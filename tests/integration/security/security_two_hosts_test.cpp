@@ -124,12 +124,14 @@ TEST_F(SecurityTwoHosts, TheMonitorOnAnotherHostListsAndEchoesEveryTopic) {
     EXPECT_EQ(list.wait(60s), 0) << list.output();
     return list.output();
   };
+  // A handshake that never finished (the monitor waited 10 s more for it) is Fast DDS 2.9.1's, in one
+  // of two known ways (docs/architecture.md, docs/security.md): a newcomer's builtin endpoints matched
+  // while a second copy of a peer's announcement was being read (a data race fixed upstream in
+  // 2.13.1; about 4 pairs in 55 at a loaded secured start-up), or a peer dropped after its lease and
+  // found again. A new monitor is a new participant, with new handshakes; a user would run it again
+  // too. Up to three monitors, so that two bad starts in a row (seen once in CI) are not a failure.
   std::string listed = list_once();
-  if (listed.find("NOT authenticated") != std::string::npos) {
-    // A handshake that never finished (the monitor waited 10 s more for it): most likely a peer the
-    // monitor dropped after its lease and found again, which Fast DDS 2.9.1 does not authenticate
-    // again (docs/security.md; the lease is 20 s with security so that a busy machine does not cause
-    // it). A new monitor is a new participant, with new handshakes; a user would run it again too.
+  for (int attempt = 2; attempt <= 3 && listed.find("NOT authenticated") != std::string::npos; ++attempt) {
     std::cout << "a handshake did not finish; listing again:\n" << listed << std::endl;
     listed = list_once();
   }
