@@ -149,9 +149,12 @@ TEST_P(HwBus, NanTargetsAreRejectedWhole) {
       if (s["joint"] == "arm_joint3" && std::abs(s["goal_joint_rad"].get<double>() - 0.2) < kTickRad) return true;
     return false;
   }, 5s));
+  // One at a time: a target that a newer one supersedes before hw_dynamixel takes it is skipped, not
+  // judged (a full run once took frame 3 only: targets_rejected=1, skipped=1). The log holds back a
+  // repeat of the same rejection (ThrottledLog), so frame 3's shows in the final count only.
   rig.publish("arm", {"arm_joint2", "arm_joint3"}, {std::numeric_limits<double>::quiet_NaN(), 0.9}, 2);
+  ASSERT_TRUE(hw.wait_for_output("frame 2: rejected: a value is NaN or infinite", 5s)) << hw.output();
   rig.publish("arm", {"arm_joint2", "arm_joint3"}, {0.1, std::numeric_limits<double>::infinity()}, 3);
-  ASSERT_TRUE(hw.wait_for_output("rejected: a value is NaN or infinite", 5s)) << hw.output();
   std::this_thread::sleep_for(300ms);
   EXPECT_NEAR(rig.servo("arm_joint2")["goal_joint_rad"].get<double>(), 0.3, kTickRad);
   EXPECT_NEAR(rig.servo("arm_joint3")["goal_joint_rad"].get<double>(), 0.2, kTickRad);
