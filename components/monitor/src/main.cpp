@@ -155,8 +155,9 @@ void print_list(const std::vector<EndpointInfo>& endpoints, const std::string& s
 /// no endpoint and "NOT authenticated". Under load a handshake took longer than the 6 s a test gave
 /// it (the others had finished), so the list waits for those still pending, at most
 /// kHandshakeGrace more, then a second for the endpoints they announce once authenticated. One whose
-/// handshake never ends (a peer dropped after its lease and back, which Fast DDS 2.9.1 does not
-/// authenticate again: ParticipantInfo::came_back) is listed as it is after that.
+/// handshake never ends is listed as it is after that: Fast DDS 2.9.1 does that to a peer dropped
+/// after its lease and back (ParticipantInfo::came_back), and at start-up to a pair whose endpoints it
+/// matched while reading a second copy of an announcement (docs/architecture.md).
 void wait_for_handshakes(Node& node) {
   constexpr auto kHandshakeGrace = std::chrono::seconds(10);
   auto pending = [&node] {

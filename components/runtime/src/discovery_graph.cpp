@@ -33,7 +33,8 @@ bool DiscoveryGraph::participant_discovered(const GUID& guid, const ParticipantR
                                             std::chrono::steady_clock::time_point seen) {
   const std::string prefix = guid_prefix(guid);
   std::lock_guard lock(mutex_);
-  const bool returned = participants_.count(prefix) == 0 && dropped_.count(prefix) > 0;
+  // Back after a drop: no longer waiting to come back, so dropped_ holds only the ones still gone.
+  const bool returned = participants_.count(prefix) == 0 && dropped_.erase(prefix) > 0;
   if (returned) came_back_.insert(prefix);
   participants_[prefix] = record;
   first_seen_.emplace(prefix, seen);

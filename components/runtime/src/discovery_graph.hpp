@@ -119,8 +119,8 @@ class DiscoveryGraph {
   std::map<std::string, ParticipantRecord> participants_;  // by GUID prefix
   std::map<std::string, bool> authenticated_;              // by GUID prefix: the handshake's outcome
   std::map<std::string, std::chrono::steady_clock::time_point> first_seen_;  // by GUID prefix
-  std::set<std::string> dropped_;    // GUID prefixes of participants dropped by their lease
-  std::set<std::string> came_back_;  // of those, the ones that announced themselves again
+  std::set<std::string> dropped_;    // GUID prefixes of participants dropped by their lease, not back yet
+  std::set<std::string> came_back_;  // dropped ones that announced themselves again (until they leave)
   std::set<std::string> paired_;  // GUID prefixes of which an endpoint was discovered
   std::map<std::string, EndpointInfo> endpoints_;          // by GUID
   std::map<std::string, std::chrono::steady_clock::time_point> endpoint_seen_;  // by GUID: first discovered

@@ -546,6 +546,12 @@ std::optional<std::string> NodeImpl::gate_waits_for() {
   return gate_.waits_for(members, std::chrono::steady_clock::now());
 }
 
+std::string NodeImpl::stalled_step(const PairingPeer& peer) const {
+  if (!secured_) return "Fast DDS left this pair's endpoint discovery stalled";
+  if (!peer.authenticated) return "their DDS Security handshake has not ended";
+  return "their DDS Security handshake succeeded; Fast DDS left the key exchange or the secure endpoint discovery after it stalled";
+}
+
 void NodeImpl::check_pairing() {
   using Action = PairingVerdict::Action;
   std::lock_guard lock(pairing_mutex_);
@@ -560,12 +566,7 @@ void NodeImpl::check_pairing() {
          << " s ago and never matched (Fast DDS left this endpoint pair's matching stalled)";
   else
     what << "was discovered " << std::fixed << std::setprecision(1) << v.waited_s
-         << " s ago and discovery still shows none of its endpoints: the two never paired ("
-         << (!secured_ ? "Fast DDS left this pair's endpoint discovery stalled"
-             : v.peer.authenticated
-                 ? "their DDS Security handshake succeeded; Fast DDS left the key exchange or the secure endpoint discovery after it stalled"
-                 : "their DDS Security handshake has not ended")
-         << ")";
+         << " s ago and discovery still shows none of its endpoints: the two never paired (" << stalled_step(v.peer) << ")";
   switch (v.action) {
     case Action::RestartSelf:
       log_.error(what.str(), "; exiting (code ", kUnpairedExitCode,

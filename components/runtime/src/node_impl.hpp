@@ -89,6 +89,8 @@ class NodeImpl {
   void start_heartbeat();
   /// Every second: a peer discovery found but never paired with (pairing_watch.hpp).
   void check_pairing();
+  /// For check_pairing's report of a pair that never paired: how far discovery got with `peer`.
+  [[nodiscard]] std::string stalled_step(const PairingPeer& peer) const;
   /// The pids of the participants on this host that discovery shows paired with this one.
   [[nodiscard]] std::set<long> paired_pids_on_host() const;
   /// The gating component's heartbeat reader (NodeOptions::gates_pairing).

@@ -169,6 +169,10 @@ TEST(DiscoveryGraph, AParticipantDroppedByItsLeaseThatAnnouncesItselfAgainCameBa
   EXPECT_EQ(ps[0].authentication, Auth::Pending);
   graph.participant_authenticated(participant_guid(2), true);
   EXPECT_EQ(graph.participants("", true).at(0).authentication, Auth::Authenticated);
+  // Dropped and back a second time: back again.
+  graph.participant_removed(participant_guid(2), true);
+  EXPECT_TRUE(graph.participant_discovered(participant_guid(2), {"talker", "h", 7, "CN=emotion"}));
+  EXPECT_TRUE(graph.participants("", true).at(0).came_back);
 
   // One that said goodbye and one never dropped do not count as back; nor does an unknown one.
   EXPECT_FALSE(graph.participant_discovered(participant_guid(3), {"listener", "h", 8, ""}));
